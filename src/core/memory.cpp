@@ -1,0 +1,91 @@
+#include "core/memory.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#include "core/errors.h"
+
+#ifdef TELE3D_WITH_CUDA
+#include "core/cuda_check.h"
+#endif
+
+namespace t3d {
+
+void* device_malloc(std::size_t bytes, Device d) {
+  if (d == Device::CPU) {
+    // 64-byte alignment for vectorised loops; aligned_alloc needs a multiple of the alignment.
+    void* p = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
+    if (!p) throw std::bad_alloc();
+    return p;
+  }
+  require_device(d);
+#ifdef TELE3D_WITH_CUDA
+  void* p = nullptr;
+  T3D_CUDA_CHECK(cudaMalloc(&p, bytes));
+  return p;
+#else
+  return nullptr;
+#endif
+}
+
+void device_free(void* p, Device d) noexcept {
+  if (!p) return;
+  if (d == Device::CPU) {
+    std::free(p);
+    return;
+  }
+#ifdef TELE3D_WITH_CUDA
+  cudaFree(p);
+#endif
+}
+
+#ifdef TELE3D_WITH_CUDA
+static cudaMemcpyKind copy_kind(Device dst, Device src) {
+  if (dst == Device::CPU) return src == Device::CPU ? cudaMemcpyHostToHost : cudaMemcpyDeviceToHost;
+  return src == Device::CPU ? cudaMemcpyHostToDevice : cudaMemcpyDeviceToDevice;
+}
+#endif
+
+void device_memcpy(void* dst, Device dst_dev, const void* src, Device src_dev, std::size_t bytes) {
+  if (bytes == 0) return;
+  if (dst_dev == Device::CPU && src_dev == Device::CPU) {
+    std::memcpy(dst, src, bytes);
+    return;
+  }
+  require_device(Device::CUDA);
+#ifdef TELE3D_WITH_CUDA
+  T3D_CUDA_CHECK(cudaMemcpy(dst, src, bytes, copy_kind(dst_dev, src_dev)));
+#endif
+}
+
+void device_memcpy_2d(void* dst, std::size_t dst_pitch, Device dst_dev, const void* src,
+                      std::size_t src_pitch, Device src_dev, std::size_t row_bytes,
+                      std::size_t rows) {
+  if (row_bytes == 0 || rows == 0) return;
+  if (dst_dev == Device::CPU && src_dev == Device::CPU) {
+    for (std::size_t r = 0; r < rows; ++r)
+      std::memcpy(static_cast<char*>(dst) + r * dst_pitch,
+                  static_cast<const char*>(src) + r * src_pitch, row_bytes);
+    return;
+  }
+  require_device(Device::CUDA);
+#ifdef TELE3D_WITH_CUDA
+  T3D_CUDA_CHECK(cudaMemcpy2D(dst, dst_pitch, src, src_pitch, row_bytes, rows,
+                              copy_kind(dst_dev, src_dev)));
+#endif
+}
+
+void device_memset(void* p, int value, std::size_t bytes, Device d) {
+  if (bytes == 0) return;
+  if (d == Device::CPU) {
+    std::memset(p, value, bytes);
+    return;
+  }
+  require_device(d);
+#ifdef TELE3D_WITH_CUDA
+  T3D_CUDA_CHECK(cudaMemset(p, value, bytes));
+#endif
+}
+
+}  // namespace t3d

@@ -1,0 +1,39 @@
+#pragma once
+// Reading recorded RGB-D sequences in any supported format, frame by frame.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/frame.h"
+#include "core/ground_truth.h"
+#include "core/sequence_info.h"
+
+namespace t3d::io {
+
+struct ReaderOptions {
+  std::string format = "auto";  // auto | tele3d | tum | nyu | sun | pcl | pairs
+  float depth_scale = 0.f;      // override (pairs: required unless 0 -> 1000)
+  std::optional<Intrinsics> intrinsics;  // override the format's default intrinsics
+};
+
+class SequenceReader {
+ public:
+  virtual ~SequenceReader() = default;
+  virtual const SequenceInfo& info() const = 0;
+  int size() const { return info().frames; }
+  // Frame `index` (0-based) on the CPU. Throws InputError naming the file on bad data.
+  virtual Frame read(int index) = 0;
+  // Ground truth of frame `index`, when the sequence has it (native synthetic sequences).
+  virtual std::optional<GroundTruthFrame> ground_truth(int /*index*/) { return std::nullopt; }
+  // Scene-level ground truth (gt/meta.json); null when absent.
+  virtual nlohmann::json meta() const { return nullptr; }
+};
+
+// Opens `path` with the reader for `options.format` (detected from the path when "auto").
+// Throws InputError for a missing path, an unknown layout or inconsistent metadata.
+std::unique_ptr<SequenceReader> open_sequence(const std::string& path,
+                                              const ReaderOptions& options = {});
+
+}  // namespace t3d::io

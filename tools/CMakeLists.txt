@@ -1,0 +1,7 @@
+# The `tele3d` executable: thin subcommands (parse, build a pipeline, run, report).
+# Each subcommand is one cmd_<name>.cpp that registers itself (see command_registry.h).
+add_executable(tele3d main.cpp command_registry.cpp progress.cpp
+
+)
+target_include_directories(tele3d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tele3d PRIVATE tele3d_io CLI11::CLI11)

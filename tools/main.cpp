@@ -1,0 +1,48 @@
+// tele3d: the command-line front end. Each subcommand lives in its own cmd_<name>.cpp and
+// registers itself; this file parses, dispatches and maps errors to the exit codes of DESIGN.md.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+#include "command_registry.h"
+#include "core/build_info.h"
+#include "core/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace t3d;
+  CLI::App app{"tele3d: 3D telepresence toolkit for commodity RGB-D cameras (filter, matte, "
+               "replace, eval, bench, reproduce)"};
+  app.set_version_flag("--version", build_summary());
+  app.add_flag("-q,--quiet", tools::global_options().quiet, "no progress or info output on stderr");
+  app.require_subcommand(1);
+  app.fallthrough();
+
+  auto commands = tools::command_registry();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  for (const auto& c : commands) c.setup(*app.add_subcommand(c.name, c.description));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "tele3d: usage error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const InputError& e) {
+    std::cerr << "tele3d: bad input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "tele3d: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitOk;
+}
