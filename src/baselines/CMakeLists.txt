@@ -1,1 +1,4 @@
-# placeholder
+# Baselines built on libraries (OpenCV ximgproc/rgbd/bgsegm/alphamat, Boost.Graph).
+# Each area adds its own sources below.
+add_library(tele3d_baselines STATIC)
+target_link_libraries(tele3d_baselines PUBLIC tele3d_io tele3d_core ${OpenCV_LIBS} Boost::graph)

@@ -1,5 +1,5 @@
 # Readers and writers of sequences, images, point clouds and reports (OpenCV, OpenEXR, JSON).
-add_library(tele3d_io STATIC output_dir.cpp)
+add_library(tele3d_io STATIC output_dir.cpp environment.cpp)
 target_link_libraries(tele3d_io PUBLIC tele3d_core nlohmann_json::nlohmann_json
                                 PRIVATE ${OpenCV_LIBS} OpenEXR::OpenEXR)
 target_include_directories(tele3d_io PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,1 @@
+tele3d_add_test(core DEVICE test_image.cpp)
