@@ -1,4 +1,4 @@
 # Baselines built on libraries (OpenCV ximgproc/rgbd/bgsegm/alphamat, Boost.Graph).
 # Each area adds its own sources below.
-add_library(tele3d_baselines STATIC)
+add_library(tele3d_baselines STATIC registry.cpp)
 target_link_libraries(tele3d_baselines PUBLIC tele3d_io tele3d_core ${OpenCV_LIBS} Boost::graph)
