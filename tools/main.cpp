@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
+#include <tuple>
 
 #include "command_registry.h"
 #include "core/build_info.h"
@@ -18,10 +20,30 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
 
+  // Command groups hold subcommands registered with T3D_REGISTER_SUBCOMMAND.
+  const std::map<std::string, std::string> groups = {
+      {"eval", "evaluate methods against ground truth or fitted surfaces (JSON, CSV, PNG)"},
+      {"reproduce", "regenerate the thesis' tables and figures from data alone"},
+      {"bench", "benchmarks of the whole pipeline (soak runs, timing tables)"}};
   auto commands = tools::command_registry();
-  std::sort(commands.begin(), commands.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
-  for (const auto& c : commands) c.setup(*app.add_subcommand(c.name, c.description));
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.parent, a.name) < std::tie(b.parent, b.name);
+  });
+  std::map<std::string, CLI::App*> parents;
+  for (const auto& c : commands) {
+    CLI::App* owner = &app;
+    if (!c.parent.empty()) {
+      auto it = parents.find(c.parent);
+      if (it == parents.end()) {
+        const auto g = groups.find(c.parent);
+        CLI::App* group = app.add_subcommand(c.parent, g != groups.end() ? g->second : "");
+        group->require_subcommand(1);
+        it = parents.emplace(c.parent, group).first;
+      }
+      owner = it->second;
+    }
+    c.setup(*owner->add_subcommand(c.name, c.description));
+  }
 
   try {
     app.parse(argc, argv);
