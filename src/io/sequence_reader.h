@@ -13,7 +13,7 @@
 namespace t3d::io {
 
 struct ReaderOptions {
-  std::string format = "auto";  // auto | tele3d | tum | nyu | sun | pcl | pairs
+  std::string format = "auto";  // auto | tele3d | tum | nyu | sun | pcl | icl | pairs
   float depth_scale = 0.f;      // override (pairs: required unless 0 -> 1000)
   std::optional<Intrinsics> intrinsics;  // override the format's default intrinsics
 };
@@ -35,5 +35,8 @@ class SequenceReader {
 // Throws InputError for a missing path, an unknown layout or inconsistent metadata.
 std::unique_ptr<SequenceReader> open_sequence(const std::string& path,
                                               const ReaderOptions& options = {});
+
+// The format open_sequence() would pick for `path` with format "auto".
+std::string detect_format(const std::string& path);
 
 }  // namespace t3d::io
