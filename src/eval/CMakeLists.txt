@@ -1,3 +1,4 @@
 # Metrics, surface fits and reports (OpenCV, Ceres, JSON). Each task adds its own sources below.
 add_library(tele3d_eval STATIC report.cpp)
 target_link_libraries(tele3d_eval PUBLIC tele3d_io tele3d_core Ceres::ceres ${OpenCV_LIBS})
+target_sources(tele3d_eval PRIVATE surface_fit.cpp filter_metrics.cpp shaded_mesh.cpp)  # filtereval
