@@ -1,0 +1,104 @@
+#include "kernels/foreground/foreground.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/dispatch.h"
+
+namespace t3d {
+
+namespace {
+template <class A, class B>
+void same_size(const A& a, const B& b, const char* what) {
+  if (a.width != b.width || a.height != b.height)
+    throw std::invalid_argument(std::string(what) + ": image sizes differ");
+}
+void check_mixtures(const GmmParams& p, int model_w, int w, const char* what) {
+  if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures)
+    throw std::invalid_argument(std::string(what) + ": nmixtures must be in 1..8");
+  if (model_w != w * p.nmixtures)
+    throw std::invalid_argument(std::string(what) + ": model width must be width * nmixtures");
+}
+template <class V>
+void optional_same(const V& v, const V& ref, const char* what) {
+  if (!v.empty()) same_size(v, ref, what);
+}
+}  // namespace
+
+void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
+                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device) {
+  same_size(color, mask, "gmm_rgb_update");
+  check_mixtures(p, model.width, color.width, "gmm_rgb_update");
+  if (model.height != color.height) throw std::invalid_argument("gmm_rgb_update: model height");
+  T3D_DISPATCH(device, gmm_rgb_update, color, model, mask, p);
+}
+
+void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
+                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
+                      Device device) {
+  same_size(depth, mask, "gmm_depth_update");
+  check_mixtures(p, model.width, depth.width, "gmm_depth_update");
+  if (model.height != depth.height) throw std::invalid_argument("gmm_depth_update: model height");
+  T3D_DISPATCH(device, gmm_depth_update, depth, model, mask, p, to_disp);
+}
+
+void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
+                       ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
+                       ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device) {
+  same_size(cur, filled, "nmd_classify_fill");
+  same_size(cur, nmd_class, "nmd_classify_fill");
+  optional_same(prev, cur, "nmd_classify_fill (previous frame)");
+  optional_same(next, cur, "nmd_classify_fill (next frame)");
+  if (p.fill_pixels < 1 || p.fill_pixels > kMaxFillPixels)
+    throw std::invalid_argument("nmd_classify_fill: fill_pixels must be in 1..16");
+  T3D_DISPATCH(device, nmd_classify_fill, prev, cur, next, filled, nmd_class, p);
+}
+
+void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
+                         const ImageView<const Rgb8> color[3],
+                         ImageView<const std::uint8_t> nmd_class, ImageView<std::uint16_t> filled,
+                         const BilateralTables& tables, Device device) {
+  same_size(depth[1], filled, "nmd_noise_bilateral");
+  same_size(depth[1], nmd_class, "nmd_noise_bilateral");
+  same_size(depth[1], color[1], "nmd_noise_bilateral (colour)");
+  for (int f = 0; f < 3; f += 2) {
+    optional_same(depth[f], depth[1], "nmd_noise_bilateral (neighbour frame)");
+    if (depth[f].empty() != color[f].empty())
+      throw std::invalid_argument("nmd_noise_bilateral: neighbour frame without colour");
+    optional_same(color[f], color[1], "nmd_noise_bilateral (neighbour colour)");
+  }
+  if (tables.radius < 0 || tables.radius > kMaxBilateralRadius)
+    throw std::invalid_argument("nmd_noise_bilateral: radius must be in 0..4");
+  T3D_DISPATCH(device, nmd_noise_bilateral, depth, color, nmd_class, filled, tables);
+}
+
+void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
+                   Device device) {
+  same_size(mask, boundary, "mask_boundary");
+  T3D_DISPATCH(device, mask_boundary, mask, boundary, dot);
+}
+
+void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
+                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
+                const FusionParams& p, Device device) {
+  same_size(color, out, "fuse_masks");
+  same_size(depth, out, "fuse_masks");
+  same_size(boundary, out, "fuse_masks");
+  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, out, p);
+}
+
+void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
+                   bool dilate, Device device) {
+  same_size(in, out, "morph_diamond");
+  if (radius < 0) throw std::invalid_argument("morph_diamond: negative radius");
+  T3D_DISPATCH(device, morph_diamond, in, out, radius, dilate);
+}
+
+void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
+                       ImageView<std::uint8_t> trimap, Device device) {
+  same_size(eroded, trimap, "trimap_from_morph");
+  same_size(dilated, trimap, "trimap_from_morph");
+  T3D_DISPATCH(device, trimap_from_morph, eroded, dilated, trimap);
+}
+
+}  // namespace t3d

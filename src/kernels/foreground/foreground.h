@@ -1,0 +1,67 @@
+#pragma once
+// Foreground extraction kernels on either backend (thesis 4.2-4.4); the device is where all the
+// views' memory lives. Math in gmm_impl.h, nmd_impl.h, mask_impl.h; parameters in
+// foreground_types.h. Sizes are checked here (std::invalid_argument on mismatch).
+#include <cstdint>
+
+#include "core/device.h"
+#include "core/image_view.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d {
+
+// Stage 1 / 4.4.1: update the per-pixel mixtures with one frame and write the foreground mask.
+// model: width = frame width * p.nmixtures, height = frame height.
+void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
+                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device);
+void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
+                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
+                      Device device);
+
+// Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
+// joint bilateral. prev/next (and their colour) may be empty views (first/last frame).
+void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
+                       ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
+                       ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device);
+void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
+                         const ImageView<const Rgb8> color[3],
+                         ImageView<const std::uint8_t> nmd_class, ImageView<std::uint16_t> filled,
+                         const BilateralTables& tables, Device device);
+
+// Stage 3 / 4.4.2-4.4.3.
+void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
+                   Device device);
+void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
+                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
+                const FusionParams& p, Device device);
+void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
+                   bool dilate, Device device);
+void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
+                       ImageView<std::uint8_t> trimap, Device device);
+
+#define T3D_FOREGROUND_BACKEND_DECLS                                                           \
+  void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
+                      const GmmParams&);                                                       \
+  void gmm_depth_update(ImageView<const std::uint16_t>, ImageView<Gauss1>,                     \
+                        ImageView<std::uint8_t>, const GmmParams&, DepthToDisparity);          \
+  void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
+                         ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
+                         ImageView<std::uint8_t>, const ShadowParams&);                        \
+  void nmd_noise_bilateral(const ImageView<const std::uint16_t>*, const ImageView<const Rgb8>*, \
+                           ImageView<const std::uint8_t>, ImageView<std::uint16_t>,            \
+                           const BilateralTables&);                                            \
+  void mask_boundary(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int);             \
+  void fuse_masks(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
+                  ImageView<const std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&); \
+  void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \
+  void trimap_from_morph(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,         \
+                         ImageView<std::uint8_t>);
+
+namespace cpu {
+T3D_FOREGROUND_BACKEND_DECLS
+}  // namespace cpu
+namespace cuda {
+T3D_FOREGROUND_BACKEND_DECLS
+}  // namespace cuda
+
+}  // namespace t3d

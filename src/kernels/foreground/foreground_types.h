@@ -1,0 +1,79 @@
+#pragma once
+// Plain parameter and state types shared by the foreground kernels on both backends.
+// Everything that needs exp() is tabulated on the host (see the *Tables structs) so the CPU and
+// CUDA backends compute the same float operations in the same order.
+#include <cstdint>
+
+#include "core/hostdevice.h"
+
+namespace t3d {
+
+// One Gaussian of a per-pixel colour mixture (KaewTraKulPong & Bowden 2001): per-channel
+// variances, ranked by sort_key = weight / sqrt(sum of variances).
+struct GaussRgb {
+  float sort_key, weight;
+  float mean[3];
+  float var[3];
+};
+// One Gaussian of a per-pixel 1-D (depth, in disparity units) mixture.
+struct Gauss1 {
+  float sort_key, weight, mean, var;
+};
+
+constexpr int kMaxMixtures = 8;
+
+// Parameters of one mixture update; all derived on the host from the stage's options.
+struct GmmParams {
+  int nmixtures;           // K, 1..kMaxMixtures
+  float learning_rate;     // alpha of this frame; 0 = classify only, no update
+  float background_ratio;  // T: the top-ranked Gaussians whose weights sum past T are background
+  float var_threshold;     // match when d^2 < var_threshold * (sum of variances) (2.5^2)
+  float min_var;           // variance floor per channel (noise_sigma^2)
+  float init_var;          // variance of a new Gaussian per channel ((2 init_sigma)^2)
+  float init_weight;       // weight of a new Gaussian before renormalisation
+  float init_sort_key;     // init_weight / sqrt(channels * init_var)
+};
+
+// Depth -> mixture value: disparity in sub-pixel units, v = c / raw with
+// c = fx * baseline * subpixel * depth_scale (raw 0 = no measurement: not modelled).
+struct DepthToDisparity {
+  float c;
+  T3D_HD float operator()(std::uint16_t raw) const { return c / float(raw); }
+};
+
+// NMD classes written by the preprocessing kernels (nmd_class image).
+enum NmdClass : std::uint8_t { kClassValid = 0, kClassShadow = 1, kClassNoise = 2 };
+
+constexpr int kMaxFillPixels = 16;     // N of the shadow trimmed mean
+constexpr int kMaxBilateralRadius = 4;  // spatial radius of the noise bilateral (9x9x3 window)
+constexpr int kBilateralSide = 2 * kMaxBilateralRadius + 1;
+
+// Shadow detection and shadow filling (thesis 4.3.1, 4.3.2 case 1).
+struct ShadowParams {
+  float fb_px_m;        // fx * baseline: theoretical shadow width = fb (1/z_left - 1/z_right) px
+  float depth_scale;    // raw units per metre
+  float threshold_px;   // |run length - theoretical width| < threshold -> shadow (7)
+  float min_width_px;   // a shadow needs an occluder: theoretical width >= this
+  int fill_pixels;      // N valid pixels right of the run for the trimmed mean (8)
+  float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
+};
+
+// Noise filling by a spatio-temporal joint bilateral filter (thesis 4.3.2 case 2). The tables
+// travel by value in the kernel's parameter block, which CUDA keeps in constant memory.
+struct BilateralTables {
+  int radius;                                            // <= kMaxBilateralRadius
+  float space[3][kBilateralSide][kBilateralSide];        // exp(-(dx^2+dy^2+dt^2) / 2 s^2)
+  float range[256];                                      // exp(-d^2 / 2 r^2) per channel
+};
+
+// Mask fusion modes (thesis 4.4.2 and the ablation of Fig. 4.9).
+enum class Fusion : int { Intersection = 0, Union = 1, Adaptive = 2 };
+
+struct FusionParams {
+  Fusion mode;
+  int boundary_dot;     // depth-mask boundary where dot([-1,-1,6,-1,-1], m) == this (4)
+  int window_radius;    // the nearest boundary is searched in (2r+1)^2 (3 -> 7x7)
+  int distance_sq;      // colour mask when (distance to the nearest boundary)^2 < this (5^2)
+};
+
+}  // namespace t3d

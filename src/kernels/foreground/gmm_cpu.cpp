@@ -1,0 +1,18 @@
+#include "core/parallel_for_cpu.h"
+#include "kernels/foreground/foreground.h"
+#include "kernels/foreground/gmm_impl.h"
+
+namespace t3d {
+namespace cpu {
+
+void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
+                    ImageView<std::uint8_t> mask, const GmmParams& p) {
+  parallel_for_2d_cpu(color.width, color.height, kernels::GmmRgbUpdate{color, model, mask, p});
+}
+void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
+                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp) {
+  parallel_for_2d_cpu(depth.width, depth.height, kernels::GmmDepthUpdate{depth, model, mask, p, to_disp});
+}
+
+}  // namespace cpu
+}  // namespace t3d

@@ -1,0 +1,18 @@
+#include "core/parallel_for_cuda.cuh"
+#include "kernels/foreground/foreground.h"
+#include "kernels/foreground/gmm_impl.h"
+
+namespace t3d {
+namespace cuda {
+
+void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
+                    ImageView<std::uint8_t> mask, const GmmParams& p) {
+  parallel_for_2d_cuda(color.width, color.height, kernels::GmmRgbUpdate{color, model, mask, p});
+}
+void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
+                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp) {
+  parallel_for_2d_cuda(depth.width, depth.height, kernels::GmmDepthUpdate{depth, model, mask, p, to_disp});
+}
+
+}  // namespace cuda
+}  // namespace t3d

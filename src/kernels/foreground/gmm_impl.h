@@ -1,0 +1,229 @@
+#pragma once
+// Per-pixel adaptive Gaussian mixture background model (KaewTraKulPong & Bowden 2001, thesis
+// 4.2.1 and 4.4.1), written once for both backends. Included by gmm_cpu.cpp and gmm_cuda.cu.
+//
+// Update rules (those of OpenCV bgsegm's BackgroundSubtractorMOG, an implementation of the same
+// paper, so the two agree on colour with equal parameters):
+//  - Gaussians are kept sorted by sort_key = w / sqrt(sum var); the first one that matches
+//    (|x - mu|^2 < var_threshold * sum var) is updated with the frame's learning rate a:
+//    w += a (1 - w), mu += a (x - mu), var_c = max(var_c + a ((x_c - mu_c)^2 - var_c), min_var),
+//    and bubbled up to keep the order; the other weights change only by renormalisation.
+//  - No match: the last (weakest) Gaussian, or the first unused slot, is replaced by one at x
+//    with init_weight and init_var.
+//  - Weights are renormalised to sum 1; the Gaussians before the one whose cumulative weight
+//    first exceeds background_ratio are "background"; a pixel is foreground when the Gaussian
+//    it fell into is not among them.
+//  - learning_rate 0: classify only (unmatched -> foreground), the model is left unchanged.
+// Loop range: every pixel of the frame; no neighbours, so no border policy.
+#include <cstdint>
+
+#include "core/image_view.h"
+#include "core/vec.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d {
+namespace kernels {
+
+template <class G>
+T3D_HD inline void swap_gauss(G& a, G& b) {
+  G t = a;
+  a = b;
+  b = t;
+}
+
+// Renormalises the weights (and sort keys) of K Gaussians summing to wsum and returns the
+// number of background Gaussians (index of the first foreground one).
+template <class G>
+T3D_HD inline int renormalise(G* g, int K, float wsum, float T) {
+  const float scale = 1.f / wsum;
+  float cum = 0.f;
+  int n_bg = -1;
+  for (int k = 0; k < K; ++k) {
+    g[k].weight *= scale;
+    g[k].sort_key *= scale;
+    cum += g[k].weight;
+    if (cum > T && n_bg < 0) n_bg = k + 1;
+  }
+  return n_bg;
+}
+
+// Colour mixture: model holds K Gaussians per pixel at (x*K .. x*K+K-1, y).
+struct GmmRgbUpdate {
+  ImageView<const Rgb8> color;
+  ImageView<GaussRgb> model;
+  ImageView<std::uint8_t> mask;  // 255 foreground, 0 background
+  GmmParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    const int K = p.nmixtures;
+    GaussRgb* g = model.row(y) + x * K;
+    const Rgb8 c = color(x, y);
+    const float px[3] = {float(c.r), float(c.g), float(c.b)};
+    const float a = p.learning_rate;
+
+    if (!(a > 0.f)) {  // classification only
+      int hit = -1;
+      for (int k = 0; k < K && g[k].weight >= kWeightEps; ++k) {
+        float d2 = 0.f;
+        for (int ch = 0; ch < 3; ++ch) {
+          const float d = px[ch] - g[k].mean[ch];
+          d2 += d * d;
+        }
+        if (d2 < p.var_threshold * (g[k].var[0] + g[k].var[1] + g[k].var[2])) {
+          hit = k;
+          break;
+        }
+      }
+      int n_bg = -1;
+      float cum = 0.f;
+      for (int k = 0; k < K && hit >= 0; ++k) {
+        cum += g[k].weight;
+        if (cum > p.background_ratio) {
+          n_bg = k + 1;
+          break;
+        }
+      }
+      mask(x, y) = (hit < 0 || hit >= n_bg) ? 255 : 0;
+      return;
+    }
+
+    float wsum = 0.f;
+    int hit = -1, k = 0;
+    for (; k < K; ++k) {
+      const float w = g[k].weight;
+      wsum += w;
+      if (w < kWeightEps) break;  // unused slots follow
+      float diff[3], d2 = 0.f;
+      for (int ch = 0; ch < 3; ++ch) {
+        diff[ch] = px[ch] - g[k].mean[ch];
+        d2 += diff[ch] * diff[ch];
+      }
+      const float vsum = g[k].var[0] + g[k].var[1] + g[k].var[2];
+      if (d2 < p.var_threshold * vsum) {
+        wsum -= w;
+        g[k].weight = w + a * (1.f - w);
+        wsum += g[k].weight;  // positions after k are untouched by the bubbling below
+        float nv = 0.f;
+        for (int ch = 0; ch < 3; ++ch) {
+          g[k].mean[ch] = g[k].mean[ch] + a * diff[ch];
+          float v = g[k].var[ch] + a * (diff[ch] * diff[ch] - g[k].var[ch]);
+          v = v > p.min_var ? v : p.min_var;
+          g[k].var[ch] = v;
+        }
+        nv = g[k].var[0] + g[k].var[1] + g[k].var[2];
+        g[k].sort_key = w / sqrt_f(nv);  // the key uses the weight before the update (as MOG)
+        int j = k;
+        while (j > 0 && g[j - 1].sort_key < g[j].sort_key) {
+          swap_gauss(g[j - 1], g[j]);
+          --j;
+        }
+        hit = j;
+        break;
+      }
+    }
+    if (hit < 0) {
+      k = k < K - 1 ? k : K - 1;
+      hit = k;
+      wsum += p.init_weight - g[k].weight;
+      g[k].weight = p.init_weight;
+      for (int ch = 0; ch < 3; ++ch) {
+        g[k].mean[ch] = px[ch];
+        g[k].var[ch] = p.init_var;
+      }
+      g[k].sort_key = p.init_sort_key;
+    } else {
+      for (++k; k < K; ++k) wsum += g[k].weight;
+    }
+    const int n_bg = renormalise(g, K, wsum, p.background_ratio);
+    mask(x, y) = hit >= n_bg ? 255 : 0;
+  }
+  static constexpr float kWeightEps = 1.1920929e-07f;  // FLT_EPSILON
+};
+
+// Depth mixture on disparity (sub-pixel units), whose noise is roughly uniform over the range.
+// Pixels without depth (raw 0) are background in the mask and leave the model unchanged.
+struct GmmDepthUpdate {
+  ImageView<const std::uint16_t> depth;
+  ImageView<Gauss1> model;
+  ImageView<std::uint8_t> mask;
+  GmmParams p;
+  DepthToDisparity to_disp;
+
+  T3D_HD void operator()(int x, int y) const {
+    const std::uint16_t raw = depth(x, y);
+    if (raw == 0) {
+      mask(x, y) = 0;
+      return;
+    }
+    const int K = p.nmixtures;
+    Gauss1* g = model.row(y) + x * K;
+    const float v = to_disp(raw);
+    const float a = p.learning_rate;
+
+    if (!(a > 0.f)) {
+      int hit = -1;
+      for (int k = 0; k < K && g[k].weight >= kWeightEps; ++k) {
+        const float d = v - g[k].mean;
+        if (d * d < p.var_threshold * g[k].var) {
+          hit = k;
+          break;
+        }
+      }
+      int n_bg = -1;
+      float cum = 0.f;
+      for (int k = 0; k < K && hit >= 0; ++k) {
+        cum += g[k].weight;
+        if (cum > p.background_ratio) {
+          n_bg = k + 1;
+          break;
+        }
+      }
+      mask(x, y) = (hit < 0 || hit >= n_bg) ? 255 : 0;
+      return;
+    }
+
+    float wsum = 0.f;
+    int hit = -1, k = 0;
+    for (; k < K; ++k) {
+      const float w = g[k].weight;
+      wsum += w;
+      if (w < kWeightEps) break;
+      const float d = v - g[k].mean;
+      const float d2 = d * d;
+      if (d2 < p.var_threshold * g[k].var) {
+        wsum -= w;
+        g[k].weight = w + a * (1.f - w);
+        wsum += g[k].weight;
+        g[k].mean = g[k].mean + a * d;
+        float nv = g[k].var + a * (d2 - g[k].var);
+        nv = nv > p.min_var ? nv : p.min_var;
+        g[k].var = nv;
+        g[k].sort_key = w / sqrt_f(nv);
+        int j = k;
+        while (j > 0 && g[j - 1].sort_key < g[j].sort_key) {
+          swap_gauss(g[j - 1], g[j]);
+          --j;
+        }
+        hit = j;
+        break;
+      }
+    }
+    if (hit < 0) {
+      k = k < K - 1 ? k : K - 1;
+      hit = k;
+      wsum += p.init_weight - g[k].weight;
+      g[k].weight = p.init_weight;
+      g[k].mean = v;
+      g[k].var = p.init_var;
+      g[k].sort_key = p.init_sort_key;
+    } else {
+      for (++k; k < K; ++k) wsum += g[k].weight;
+    }
+    const int n_bg = renormalise(g, K, wsum, p.background_ratio);
+    mask(x, y) = hit >= n_bg ? 255 : 0;
+  }
+  static constexpr float kWeightEps = 1.1920929e-07f;
+};
+
+}  // namespace kernels
+}  // namespace t3d

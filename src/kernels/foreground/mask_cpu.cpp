@@ -1,0 +1,26 @@
+#include "core/parallel_for_cpu.h"
+#include "kernels/foreground/foreground.h"
+#include "kernels/foreground/mask_impl.h"
+
+namespace t3d {
+namespace cpu {
+
+void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot) {
+  parallel_for_2d_cpu(mask.width, mask.height, kernels::MaskBoundary{mask, boundary, dot});
+}
+void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
+                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
+                const FusionParams& p) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::FuseMasks{color, depth, boundary, out, p});
+}
+void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
+                   bool dilate) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::MorphDiamond{in, out, radius, dilate});
+}
+void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
+                       ImageView<std::uint8_t> trimap) {
+  parallel_for_2d_cpu(trimap.width, trimap.height, kernels::TrimapFromMorph{eroded, dilated, trimap});
+}
+
+}  // namespace cpu
+}  // namespace t3d

@@ -1,0 +1,117 @@
+#pragma once
+// Trimap generation kernels (thesis 4.4.2, 4.4.3), written once for both backends; integer only,
+// so the backends agree byte for byte. Included by mask_cpu.cpp and mask_cuda.cu.
+// Masks are 0 (background) / 255 (foreground); any non-zero value reads as foreground.
+// Border policy of the neighbourhood kernels: coordinates are clamped to the image (replicate),
+// so the image border itself never creates a boundary or erodes the mask.
+#include <cstdint>
+
+#include "core/image_view.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d {
+namespace kernels {
+
+T3D_HD inline int clampi(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+T3D_HD inline int mask_at(ImageView<const std::uint8_t> m, int x, int y) {
+  return m(clampi(x, 0, m.width - 1), clampi(y, 0, m.height - 1)) != 0 ? 1 : 0;
+}
+
+// Depth-mask boundary pixels: the 5x1 mask vector centred on the pixel, along the horizontal,
+// vertical and both diagonal directions, dotted with [-1,-1,6,-1,-1]; boundary where the result
+// equals `dot` in any direction. With 0/1 entries the product lies in -4..6: 4 means a foreground
+// centre with exactly two background pixels among the four others, e.g. [B,B,F,F,F] and
+// [F,F,F,B,B] (the thesis' patterns); the thesis' second value 8 cannot occur and is not used.
+struct MaskBoundary {
+  ImageView<const std::uint8_t> mask;
+  ImageView<std::uint8_t> boundary;  // 255 boundary, 0 otherwise
+  int dot;
+
+  T3D_HD void operator()(int x, int y) const {
+    const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+    const int c = mask_at(mask, x, y);
+    bool b = false;
+    for (int i = 0; i < 4 && !b; ++i) {
+      const int ux = dirs[i][0], uy = dirs[i][1];
+      const int s = mask_at(mask, x - 2 * ux, y - 2 * uy) + mask_at(mask, x - ux, y - uy) +
+                    mask_at(mask, x + ux, y + uy) + mask_at(mask, x + 2 * ux, y + 2 * uy);
+      b = 6 * c - s == dot;
+    }
+    boundary(x, y) = b ? 255 : 0;
+  }
+};
+
+// Combined mask. Adaptive: the colour mask where a depth-boundary pixel lies within the distance
+// threshold inside the (2r+1)^2 window, else the depth mask (with the thesis' 7x7 window and
+// distance 5, any boundary pixel of the window qualifies: the farthest is sqrt(18) < 5 away).
+// Window pixels outside the image are skipped.
+struct FuseMasks {
+  ImageView<const std::uint8_t> color, depth, boundary;
+  ImageView<std::uint8_t> out;
+  FusionParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    const bool c = color(x, y) != 0, d = depth(x, y) != 0;
+    bool v;
+    if (p.mode == Fusion::Intersection) {
+      v = c && d;
+    } else if (p.mode == Fusion::Union) {
+      v = c || d;
+    } else {
+      bool near = false;
+      const int r = p.window_radius;
+      for (int dy = -r; dy <= r && !near; ++dy) {
+        const int yy = y + dy;
+        if (yy < 0 || yy >= boundary.height) continue;
+        for (int dx = -r; dx <= r; ++dx) {
+          const int xx = x + dx;
+          if (xx < 0 || xx >= boundary.width) continue;
+          if (boundary(xx, yy) != 0 && dx * dx + dy * dy < p.distance_sq) {
+            near = true;
+            break;
+          }
+        }
+      }
+      v = near ? c : d;
+    }
+    out(x, y) = v ? 255 : 0;
+  }
+};
+
+// One erosion (dilate = false) or dilation step with the diamond |dx| + |dy| <= radius
+// (radius 2: the 5x5 diamond), clamped borders.
+struct MorphDiamond {
+  ImageView<const std::uint8_t> in;
+  ImageView<std::uint8_t> out;
+  int radius;
+  bool dilate;
+
+  T3D_HD void operator()(int x, int y) const {
+    bool any = false, all = true;
+    for (int dy = -radius; dy <= radius; ++dy) {
+      const int ady = dy < 0 ? -dy : dy;
+      for (int dx = -(radius - ady); dx <= radius - ady; ++dx) {
+        const int m = mask_at(in, x + dx, y + dy);
+        any = any || m;
+        all = all && m;
+      }
+    }
+    out(x, y) = (dilate ? any : all) ? 255 : 0;
+  }
+};
+
+// Trimap from the eroded and dilated masks: 255 foreground (in both), 0 background (in neither),
+// 128 unknown.
+struct TrimapFromMorph {
+  ImageView<const std::uint8_t> eroded, dilated;
+  ImageView<std::uint8_t> trimap;
+
+  T3D_HD void operator()(int x, int y) const {
+    const bool e = eroded(x, y) != 0, d = dilated(x, y) != 0;
+    trimap(x, y) = (e && d) ? 255 : (!e && !d ? 0 : 128);
+  }
+};
+
+}  // namespace kernels
+}  // namespace t3d

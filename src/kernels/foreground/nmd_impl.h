@@ -1,0 +1,153 @@
+#pragma once
+// Preprocessing of no-measured-depth (NMD) pixels (thesis 4.3), written once for both backends.
+// Included by nmd_cpu.cpp and nmd_cuda.cu.
+//
+// NmdRuns runs for every pixel of the frame; it does work at valid pixels (copied through) and
+// at the first pixel of each NMD run of a scanline, the "object-edge pixel" of Yu et al. (an NMD
+// pixel whose left neighbour is valid) or an NMD pixel in column 0 (a run with no left edge,
+// always noise). That thread walks the run to its right end, classifies it by comparing its
+// length with the theoretical shadow width fb (1/z_left - 1/z_right), and fills it:
+//   shadow: trimmed mean (drop min and max) of the N first valid pixels right of the run's last
+//           pixel q0, in frames t-1, t and t+1, combined with Gaussian temporal weights;
+//   noise:  provisionally the same trimmed mean in frame t (or the left neighbour at the image's
+//           right end); NoiseBilateral then replaces it where it has support.
+// Every output pixel is written by exactly one thread (runs are disjoint).
+#include <cstdint>
+
+#include "core/image_view.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d {
+namespace kernels {
+
+// Trimmed mean of the first n valid pixels of row y strictly right of x0 (min and max dropped
+// when at least 3 were found; the plain mean of 1 or 2). Returns false when none was found.
+T3D_HD inline bool trimmed_mean_right(ImageView<const std::uint16_t> d, int x0, int y, int n,
+                                      float& out) {
+  std::uint32_t sum = 0, lo = 0xffffffffu, hi = 0;
+  int count = 0;
+  for (int x = x0 + 1; x < d.width && count < n; ++x) {
+    const std::uint32_t v = d(x, y);
+    if (v == 0) continue;
+    sum += v;
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+    ++count;
+  }
+  if (count == 0) return false;
+  if (count >= 3)
+    out = float(sum - lo - hi) / float(count - 2);
+  else
+    out = float(sum) / float(count);
+  return true;
+}
+
+T3D_HD inline std::uint16_t round_depth(float v) {
+  const float r = v + 0.5f;
+  return r >= 65535.f ? std::uint16_t(65535) : std::uint16_t(r);
+}
+
+struct NmdRuns {
+  ImageView<const std::uint16_t> prev, cur, next;  // prev/next: empty view when absent
+  ImageView<std::uint16_t> filled;
+  ImageView<std::uint8_t> cls;
+  ShadowParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    const std::uint16_t d = cur(x, y);
+    if (d != 0) {
+      filled(x, y) = d;
+      cls(x, y) = kClassValid;
+      return;
+    }
+    if (x > 0 && cur(x - 1, y) == 0) return;  // inside a run: its first pixel's thread fills it
+    int end = x;                                // first valid pixel right of the run, or width
+    while (end < cur.width && cur(end, y) == 0) ++end;
+    const int len = end - x;
+    const int q0 = end - 1;
+
+    bool shadow = false;
+    if (x > 0 && end < cur.width) {
+      const float zl = float(cur(x - 1, y)) / p.depth_scale;
+      const float zr = float(cur(end, y)) / p.depth_scale;
+      const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
+      const float diff = float(len) - width;
+      shadow = width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
+    }
+
+    float value = 0.f;
+    if (shadow) {
+      float z, wsum = 0.f, acc = 0.f;
+      if (trimmed_mean_right(cur, q0, y, p.fill_pixels, z)) {
+        acc += p.temporal_w[1] * z;
+        wsum += p.temporal_w[1];
+      }
+      if (!prev.empty() && trimmed_mean_right(prev, q0, y, p.fill_pixels, z)) {
+        acc += p.temporal_w[0] * z;
+        wsum += p.temporal_w[0];
+      }
+      if (!next.empty() && trimmed_mean_right(next, q0, y, p.fill_pixels, z)) {
+        acc += p.temporal_w[2] * z;
+        wsum += p.temporal_w[2];
+      }
+      value = wsum > 0.f ? acc / wsum : 0.f;
+    } else {
+      float z;
+      if (trimmed_mean_right(cur, q0, y, p.fill_pixels, z))
+        value = z;
+      else if (x > 0)
+        value = float(cur(x - 1, y));
+    }
+    const std::uint16_t out = round_depth(value);
+    const std::uint8_t c = shadow ? kClassShadow : kClassNoise;
+    for (int i = x; i < end; ++i) {
+      filled(i, y) = out;
+      cls(i, y) = c;
+    }
+  }
+};
+
+// Noise pixels: spatio-temporal joint bilateral estimate over the valid pixels of frames t-1, t,
+// t+1 in a (2r+1)^2 window: spatial weight from the 3-D distance (dx, dy, dt), range weight from
+// the RGB difference to the pixel's own colour (product of per-channel tables). Pixels without
+// support keep NmdRuns' provisional value. Border policy: window pixels outside the image are
+// skipped.
+struct NoiseBilateral {
+  ImageView<const std::uint16_t> depth[3];  // raw depth t-1, t, t+1 (empty view when absent)
+  ImageView<const Rgb8> color[3];
+  ImageView<const std::uint8_t> cls;
+  ImageView<std::uint16_t> filled;
+  BilateralTables t;
+
+  T3D_HD void operator()(int x, int y) const {
+    if (cls(x, y) != kClassNoise) return;
+    const Rgb8 c0 = color[1](x, y);
+    const int r = t.radius;
+    float wsum = 0.f, acc = 0.f;
+    for (int f = 0; f < 3; ++f) {
+      if (depth[f].empty()) continue;
+      for (int dy = -r; dy <= r; ++dy) {
+        const int yy = y + dy;
+        if (yy < 0 || yy >= depth[f].height) continue;
+        for (int dx = -r; dx <= r; ++dx) {
+          const int xx = x + dx;
+          if (xx < 0 || xx >= depth[f].width) continue;
+          const std::uint16_t z = depth[f](xx, yy);
+          if (z == 0) continue;
+          const Rgb8 c = color[f](xx, yy);
+          const int dr = int(c.r) - int(c0.r), dg = int(c.g) - int(c0.g),
+                    db = int(c.b) - int(c0.b);
+          const float w = t.space[f][dy + kMaxBilateralRadius][dx + kMaxBilateralRadius] *
+                          t.range[dr < 0 ? -dr : dr] * t.range[dg < 0 ? -dg : dg] *
+                          t.range[db < 0 ? -db : db];
+          wsum += w;
+          acc += w * float(z);
+        }
+      }
+    }
+    if (wsum > 0.f) filled(x, y) = round_depth(acc / wsum);
+  }
+};
+
+}  // namespace kernels
+}  // namespace t3d
