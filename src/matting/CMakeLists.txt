@@ -1,1 +1,6 @@
 # Algorithms of this area (stages with options); core and kernels only, no OpenCV/PCL/Ceres.
+# Foreground extraction stages 1-3 (thesis 4.2-4.4); the temporal matting stage adds its files
+# with another target_sources line.
+add_library(tele3d_matting STATIC
+  background_model.cpp preprocess.cpp trimap.cpp foreground_pipeline.cpp)
+target_link_libraries(tele3d_matting PUBLIC tele3d_kernels tele3d_core)

@@ -1,0 +1,99 @@
+#include "matting/background_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.h"
+#include "kernels/foreground/foreground.h"
+
+namespace t3d::matting {
+
+void GmmOptions::validate(const char* which) const {
+  const std::string w = std::string("background model (") + which + "): ";
+  if (nmixtures < 1 || nmixtures > kMaxMixtures) throw UsageError(w + "nmixtures must be in 1..8");
+  if (!(background_ratio > 0.f && background_ratio <= 1.f))
+    throw UsageError(w + "background_ratio must be in (0, 1]");
+  if (!(match_sigmas > 0.f && match_sigmas <= 10.f))
+    throw UsageError(w + "match_sigmas must be in (0, 10]");
+  if (!(noise_sigma > 0.f) || !(init_sigma > 0.f)) throw UsageError(w + "sigmas must be > 0");
+  if (!(init_weight > 0.f && init_weight < 1.f)) throw UsageError(w + "init_weight must be in (0, 1)");
+}
+
+void BackgroundModelOptions::validate() const {
+  color.validate("colour");
+  depth.validate("depth");
+  if (history < 1) throw UsageError("background model: history must be >= 1");
+  if (learn_frames < 1) throw UsageError("background model: learn_frames must be >= 1");
+}
+
+BackgroundModel::BackgroundModel(BackgroundModelOptions options) : opt_(options) {
+  opt_.validate();
+}
+
+void BackgroundModel::on_reset() {
+  frames_ = 0;
+  color_model_ = Image<GaussRgb>();
+  depth_model_ = Image<Gauss1>();
+}
+
+float BackgroundModel::next_learning_rate() const {
+  const int n = frames_ + 1;
+  if (!opt_.update_online && n > opt_.learn_frames) return 0.f;
+  return float(1.0 / double(std::min(n, opt_.history)));
+}
+
+GmmParams BackgroundModel::params(const GmmOptions& o, int channels, float rate) {
+  GmmParams p{};
+  p.nmixtures = o.nmixtures;
+  p.learning_rate = rate;
+  p.background_ratio = o.background_ratio;
+  p.var_threshold = o.match_sigmas * o.match_sigmas;
+  p.min_var = o.noise_sigma * o.noise_sigma;
+  p.init_var = o.init_sigma * o.init_sigma;
+  p.init_weight = o.init_weight;
+  p.init_sort_key = float(double(o.init_weight) / (double(o.init_sigma) * std::sqrt(double(channels))));
+  return p;
+}
+
+namespace {
+template <class G>
+void ensure_model(Image<G>& model, int w, int h, int K, Device d) {
+  if (model.width() == w * K && model.height() == h && model.device() == d) return;
+  model = Image<G>(w * K, h, d);
+  model.set_zero();  // all weights 0: no Gaussian yet
+}
+}  // namespace
+
+void BackgroundModel::process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color) {
+  bind(color.width(), color.height(), color.device());
+  const Device d = color.device();
+  ensure_model(color_model_, color.width(), color.height(), opt_.color.nmixtures, d);
+  mask_color.resize(color.width(), color.height(), d);
+  const float rate = next_learning_rate();
+  gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(),
+                 params(opt_.color, 3, rate), d);
+  ++frames_;
+}
+
+void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
+                              DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
+                              Image<std::uint8_t>& mask_depth) {
+  if (color.width() != depth.width() || color.height() != depth.height() ||
+      color.device() != depth.device())
+    throw std::invalid_argument("BackgroundModel: colour and depth differ in size or device");
+  bind(color.width(), color.height(), color.device());
+  const Device d = color.device();
+  ensure_model(color_model_, color.width(), color.height(), opt_.color.nmixtures, d);
+  ensure_model(depth_model_, depth.width(), depth.height(), opt_.depth.nmixtures, d);
+  mask_color.resize(color.width(), color.height(), d);
+  mask_depth.resize(depth.width(), depth.height(), d);
+  const float rate = next_learning_rate();
+  gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(),
+                 params(opt_.color, 3, rate), d);
+  gmm_depth_update(depth.view(), depth_model_.view(), mask_depth.view(),
+                   params(opt_.depth, 1, rate), to_disp, d);
+  ++frames_;
+}
+
+}  // namespace t3d::matting

@@ -1,0 +1,63 @@
+#pragma once
+// Stage 1 (thesis 4.2.1, 4.4.1): per-pixel adaptive Gaussian mixtures of KaewTraKulPong & Bowden
+// (2001), one for colour and one for depth, learned over the first frames (which show the
+// background alone) and updated online afterwards; background subtraction gives the colour and
+// depth masks (0/255). Rules: see kernels/foreground/gmm_impl.h.
+#include <cstdint>
+
+#include "core/image.h"
+#include "kernels/foreground/foreground_types.h"
+#include "matting/stage_base.h"
+
+namespace t3d::matting {
+
+struct GmmOptions {
+  int nmixtures = 5;              // [1, 8] Gaussians per pixel (K)
+  float background_ratio = 0.7f;  // (0, 1] weight share of the Gaussians taken as background (T)
+  float match_sigmas = 2.5f;      // (0, 10] a value matches a Gaussian within this many std devs
+  float noise_sigma = 15.f;       // > 0 floor of a Gaussian's std dev per channel
+  float init_sigma = 30.f;        // > 0 std dev of a newly created Gaussian per channel
+  float init_weight = 0.05f;      // (0, 1) weight of a newly created Gaussian
+  void validate(const char* which) const;  // throws UsageError
+};
+
+struct BackgroundModelOptions {
+  // Colour in 8-bit RGB levels. KB/OpenCV MOG defaults except noise_sigma (see README.md).
+  GmmOptions color{5, 0.7f, 2.5f, 6.f, 30.f, 0.05f};
+  // Depth in disparity units (1/subpixel px, Kinect: 1/8 px), where sensor noise is about
+  // uniform over the range; see README.md for the choice.
+  GmmOptions depth{5, 0.7f, 2.5f, 2.f, 8.f, 0.05f};
+  int history = 200;          // [1, inf) window L: learning rate of frame n is 1 / min(n, L)
+  bool update_online = true;  // false: the model is frozen after learn_frames frames
+  int learn_frames = 60;      // [1, inf) background-only frames (usually the sequence's)
+  void validate() const;
+};
+
+class BackgroundModel : public FrameStage {
+ public:
+  explicit BackgroundModel(BackgroundModelOptions options = {});
+  const BackgroundModelOptions& options() const { return opt_; }
+
+  // One frame (colour and hole-filled depth, on `device`): updates both mixtures and writes the
+  // masks (resized on `device`). to_disp converts raw depth to disparity units.
+  void process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
+               DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
+               Image<std::uint8_t>& mask_depth);
+  // The colour mixture alone (for comparisons with other MOG implementations).
+  void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
+
+  int frames_seen() const { return frames_; }
+  // The learning rate the next frame will use.
+  float next_learning_rate() const;
+  // Host-side parameters of one mixture for a frame with learning rate `rate`.
+  static GmmParams params(const GmmOptions& o, int channels, float rate);
+
+ private:
+  void on_reset() override;
+  BackgroundModelOptions opt_;
+  Image<GaussRgb> color_model_;
+  Image<Gauss1> depth_model_;
+  int frames_ = 0;
+};
+
+}  // namespace t3d::matting

@@ -1,0 +1,54 @@
+#pragma once
+// Stage 2 (thesis 4.3): shadow detection of no-measured-depth (NMD) pixels after Yu et al. and
+// adaptive temporal hole filling. Output: depth without NMD pixels (where any support exists)
+// and the class of every pixel (nmd_class: 0 valid, 1 shadow, 2 noise).
+// Frame t needs frame t+1, so the stage has one frame of latency (ForegroundPipeline buffers it).
+#include <cstdint>
+
+#include "core/frame.h"
+#include "core/image.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d::matting {
+
+struct PreprocessOptions {
+  float shadow_threshold_px = 7.f;   // [0, inf) |run length - theoretical width| below: shadow
+  float min_shadow_width_px = 1.f;   // [0, inf) a shadow needs an occluder this wide (px)
+  int fill_pixels = 8;               // [3, 16] N valid pixels right of a shadow (trimmed mean)
+  float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
+  bool temporal = true;              // false: frame t alone (no latency, no temporal average)
+  int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral
+  float bilateral_sigma_space = 2.f;  // > 0 px (and frames) of the 3-D distance weight
+  float bilateral_sigma_color = 20.f;  // > 0 RGB levels of the range weight
+  void validate() const;             // throws UsageError
+};
+
+// Sensor geometry of the theoretical shadow width f b (1/z_left - 1/z_right).
+struct ShadowGeometry {
+  float fx = 580.f;            // px
+  float baseline_m = 0.075f;   // projector-camera baseline
+  float depth_scale = 1000.f;  // raw units per metre
+};
+
+class Preprocessor {
+ public:
+  explicit Preprocessor(PreprocessOptions options = {});
+  const PreprocessOptions& options() const { return opt_; }
+
+  // Frame `cur` with its neighbours (nullptr at the sequence's ends, or when !temporal), all on
+  // one device; writes filled and nmd_class (resized on that device).
+  void process(const Frame* prev, const Frame& cur, const Frame* next,
+               const ShadowGeometry& geometry, Image<std::uint16_t>& filled,
+               Image<std::uint8_t>& nmd_class) const;
+
+  // The host tables (built once in the constructor).
+  const BilateralTables& bilateral_tables() const { return tables_; }
+  ShadowParams shadow_params(const ShadowGeometry& g) const;
+
+ private:
+  PreprocessOptions opt_;
+  BilateralTables tables_{};
+  float temporal_w_[3] = {0, 1, 0};
+};
+
+}  // namespace t3d::matting

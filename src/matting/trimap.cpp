@@ -1,0 +1,76 @@
+#include "matting/trimap.h"
+
+#include "core/errors.h"
+#include "kernels/foreground/foreground.h"
+
+namespace t3d::matting {
+
+Fusion fusion_from_string(const std::string& name) {
+  if (name == "intersection") return Fusion::Intersection;
+  if (name == "union") return Fusion::Union;
+  if (name == "adaptive") return Fusion::Adaptive;
+  throw UsageError("unknown fusion '" + name + "' (intersection, union, adaptive)");
+}
+
+std::string to_string(Fusion f) {
+  switch (f) {
+    case Fusion::Intersection: return "intersection";
+    case Fusion::Union: return "union";
+    case Fusion::Adaptive: return "adaptive";
+  }
+  return "?";
+}
+
+void TrimapOptions::validate() const {
+  if (boundary_dot < -4 || boundary_dot > 6) throw UsageError("trimap: boundary_dot must be in -4..6");
+  if (window_radius < 0 || window_radius > 8) throw UsageError("trimap: window_radius must be in 0..8");
+  if (boundary_distance < 1) throw UsageError("trimap: boundary_distance must be >= 1");
+  if (diamond_radius < 1 || diamond_radius > 8) throw UsageError("trimap: diamond_radius must be in 1..8");
+  if (erode_iterations < 0 || erode_iterations > 16 || dilate_iterations < 0 || dilate_iterations > 16)
+    throw UsageError("trimap: iterations must be in 0..16");
+}
+
+TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
+
+void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out,
+                            int iterations, bool dilate) {
+  const Device d = in.device();
+  out.resize(in.width(), in.height(), d);
+  if (iterations == 0) {
+    out.copy_from(in);
+    return;
+  }
+  scratch_.resize(in.width(), in.height(), d);
+  // Ping-pong so that the last step lands in `out`.
+  const Image<std::uint8_t>* src = &in;
+  for (int i = 0; i < iterations; ++i) {
+    Image<std::uint8_t>& dst = ((iterations - i) % 2 == 1) ? out : scratch_;
+    morph_diamond(src->view(), dst.view(), opt_.diamond_radius, dilate, d);
+    src = &dst;
+  }
+}
+
+void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
+                              const Image<std::uint8_t>& mask_depth, Image<std::uint8_t>& mask,
+                              Image<std::uint8_t>& trimap) {
+  const Device d = mask_color.device();
+  if (mask_depth.device() != d || mask_depth.width() != mask_color.width() ||
+      mask_depth.height() != mask_color.height())
+    throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
+  const int w = mask_color.width(), h = mask_color.height();
+  boundary_.resize(w, h, d);
+  mask.resize(w, h, d);
+  trimap.resize(w, h, d);
+  FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
+                 opt_.boundary_distance * opt_.boundary_distance};
+  if (opt_.fusion == Fusion::Adaptive)
+    mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, d);
+  else
+    boundary_.set_zero();
+  fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(), mask.view(), p, d);
+  morph(mask, eroded_, opt_.erode_iterations, false);
+  morph(mask, dilated_, opt_.dilate_iterations, true);
+  trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
+}
+
+}  // namespace t3d::matting

@@ -1,0 +1,44 @@
+#pragma once
+// Stage 3 (thesis 4.4.2-4.4.3): fusion of the colour and depth masks (adaptive, or the
+// intersection/union of the ablation in Fig. 4.9), then erosion and dilation with a 5x5 diamond
+// (two iterations each) and the trimap: 255 foreground, 0 background, 128 unknown.
+#include <cstdint>
+#include <string>
+
+#include "core/image.h"
+#include "kernels/foreground/foreground_types.h"
+
+namespace t3d::matting {
+
+Fusion fusion_from_string(const std::string& name);  // intersection | union | adaptive
+std::string to_string(Fusion f);
+
+struct TrimapOptions {
+  Fusion fusion = Fusion::Adaptive;  // how the colour and depth masks are combined
+  int boundary_dot = 4;              // {-4..6} boundary where dot([-1,-1,6,-1,-1], m5) equals it
+  int window_radius = 3;             // [0, 8] nearest depth boundary searched in (2r+1)^2 (7x7)
+  int boundary_distance = 5;         // [1, inf) colour mask when a boundary is closer than this
+  int diamond_radius = 2;            // [1, 8] structuring element |dx|+|dy| <= r (5x5 diamond)
+  int erode_iterations = 2;          // [0, 16] erosions for the known foreground
+  int dilate_iterations = 2;         // [0, 16] dilations for the known background
+  void validate() const;             // throws UsageError
+};
+
+class TrimapGenerator {
+ public:
+  explicit TrimapGenerator(TrimapOptions options = {});
+  const TrimapOptions& options() const { return opt_; }
+  // Masks on one device; writes the fused mask and the trimap (resized on that device).
+  void process(const Image<std::uint8_t>& mask_color, const Image<std::uint8_t>& mask_depth,
+               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap);
+  // The depth-mask boundary map of the last call (adaptive fusion only).
+  const Image<std::uint8_t>& boundary() const { return boundary_; }
+
+ private:
+  // in -> out by `iterations` steps of one morphology (ping-pong through scratch_).
+  void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate);
+  TrimapOptions opt_;
+  Image<std::uint8_t> boundary_, eroded_, dilated_, scratch_;
+};
+
+}  // namespace t3d::matting
