@@ -3,4 +3,6 @@
 add_library(tele3d_kernels STATIC)
 target_link_libraries(tele3d_kernels PUBLIC tele3d_core)
 add_subdirectory(geometry)
+add_subdirectory(depth_filter)
 add_subdirectory(foreground)
+add_subdirectory(matting)

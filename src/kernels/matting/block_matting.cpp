@@ -1,0 +1,56 @@
+#include "kernels/matting/block_matting.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/dispatch.h"
+
+namespace t3d {
+
+BlockMattingSolver::BlockMattingSolver() = default;
+BlockMattingSolver::~BlockMattingSolver() {
+#ifdef TELE3D_WITH_CUDA
+  if (cuda_) cuda::destroy_workspace(cuda_);
+#endif
+}
+
+void fill_mk_table(kernels::matting::SolveParams& params, double sigma) {
+  if (!(sigma > 0)) throw std::invalid_argument("matting: kernel sigma must be positive");
+  for (int d2 = 0; d2 < kernels::matting::kMkTable; ++d2)
+    params.mk[d2] = float(std::exp(-double(d2) / (2.0 * sigma * sigma)));
+}
+
+void BlockMattingSolver::solve(const BlockPlan& plan, const kernels::matting::Frames& frames,
+                               const kernels::matting::SolveParams& params,
+                               ImageView<float> alpha, Device device) {
+  if (frames.count < 1 || frames.count > kernels::matting::kMaxFrames || frames.current < 0 ||
+      frames.current >= frames.count)
+    throw std::invalid_argument("BlockMattingSolver: frames.count must be 1..3");
+  for (int t = 0; t < frames.count; ++t)
+    if (frames.color[t].width != alpha.width || frames.color[t].height != alpha.height ||
+        frames.trimap[t].width != alpha.width || frames.trimap[t].height != alpha.height)
+      throw std::invalid_argument("BlockMattingSolver: frame, trimap and alpha sizes differ");
+  if (params.knn < 1 || params.knn > kernels::matting::kWin - 1)
+    throw std::invalid_argument("BlockMattingSolver: knn must be 1..8");
+  if (params.max_iter < 1) throw std::invalid_argument("BlockMattingSolver: max_iter must be >= 1");
+  last_device_ = device;
+  stats_ = {};
+  require_device(device);
+  if (device == Device::CPU) {
+    cpu::solve_blocks(plan, frames, params, alpha, host_x_, stats_);
+    return;
+  }
+#ifdef TELE3D_WITH_CUDA
+  if (!cuda_) cuda_ = cuda::make_workspace();
+  cuda::solve_blocks(plan, frames, params, alpha, *cuda_, stats_);
+#endif
+}
+
+std::vector<double> BlockMattingSolver::last_solution() const {
+#ifdef TELE3D_WITH_CUDA
+  if (last_device_ == Device::CUDA && cuda_) return cuda::workspace_solution(*cuda_);
+#endif
+  return host_x_;
+}
+
+}  // namespace t3d

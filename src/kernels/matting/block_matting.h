@@ -1,0 +1,71 @@
+#pragma once
+// Block-wise matting solver on either backend: every block system (L + lambda D) alpha =
+// lambda beta of a frame is assembled (window Laplacians, matting_impl.h) and solved by
+// Jacobi-preconditioned conjugate gradients, blocks in parallel (OpenMP threads on the CPU, one
+// CUDA thread block per image block on the GPU; the whole frame in one upload + three launches,
+// no per-block host round trips). Both backends run the same CG in double precision with the same
+// iteration limit and tolerance, so they agree to rounding (tests: 1e-4 max abs).
+#include <vector>
+
+#include "core/device.h"
+#include "core/image.h"
+#include "kernels/matting/matting_impl.h"
+
+namespace t3d {
+
+// Everything the solver needs for one frame, built on the host from the trimap partition.
+struct BlockPlan {
+  std::vector<kernels::matting::BlockDesc> blocks;
+  std::vector<kernels::matting::WindowDesc> windows;  // grouped by block (win_offset/count)
+  int num_vars = 0;
+};
+
+// Results of the last solve (for tests and reports).
+struct BlockSolveStats {
+  int max_iterations = 0;     // most CG iterations used by one block
+  double max_rel_residual = 0;
+};
+
+class BlockMattingSolver {
+ public:
+  BlockMattingSolver();
+  ~BlockMattingSolver();
+  BlockMattingSolver(const BlockMattingSolver&) = delete;
+  BlockMattingSolver& operator=(const BlockMattingSolver&) = delete;
+
+  // Solves every block of `plan` and writes the current frame's alpha inside each block's R into
+  // `alpha` (other pixels untouched). Views live on `device`; frames.count is 1 or 3.
+  void solve(const BlockPlan& plan, const kernels::matting::Frames& frames,
+             const kernels::matting::SolveParams& params, ImageView<float> alpha, Device device);
+
+  // The solution of every variable of the last solve, copied to the host (tests).
+  std::vector<double> last_solution() const;
+  const BlockSolveStats& stats() const { return stats_; }
+
+  struct CudaWorkspace;
+
+ private:
+  std::vector<double> host_x_;
+  BlockSolveStats stats_;
+  CudaWorkspace* cuda_ = nullptr;  // device buffers, kept between frames (CUDA builds)
+  Device last_device_ = Device::CPU;
+};
+
+// Fills params.mk with exp(-d2 / (2 sigma^2)) for d2 = 0..kMkTable-1.
+void fill_mk_table(kernels::matting::SolveParams& params, double sigma);
+
+namespace cpu {
+void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
+                  const kernels::matting::SolveParams& params, ImageView<float> alpha,
+                  std::vector<double>& x, BlockSolveStats& stats);
+}
+namespace cuda {
+void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
+                  const kernels::matting::SolveParams& params, ImageView<float> alpha,
+                  BlockMattingSolver::CudaWorkspace& ws, BlockSolveStats& stats);
+BlockMattingSolver::CudaWorkspace* make_workspace();
+void destroy_workspace(BlockMattingSolver::CudaWorkspace* ws);
+std::vector<double> workspace_solution(const BlockMattingSolver::CudaWorkspace& ws);
+}  // namespace cuda
+
+}  // namespace t3d

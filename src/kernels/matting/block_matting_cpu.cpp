@@ -1,0 +1,84 @@
+// CPU backend of the block solver: windows assembled in parallel, then one Jacobi-PCG per block
+// (blocks spread over OpenMP threads), the same algorithm, order of window application and
+// stopping rule as block_matting_cuda.cu.
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/matting/block_matting.h"
+#include "kernels/matting/block_cg_impl.h"
+
+namespace t3d::cpu {
+
+using namespace kernels::matting;
+
+void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
+                  ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
+  const int nw = int(plan.windows.size());
+  std::vector<int> idx(std::size_t(nw) * kWin);
+  std::vector<double> coef(std::size_t(nw) * kWinCoef);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int w = 0; w < nw; ++w) {
+    const WindowDesc& wd = plan.windows[w];
+    build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin],
+                 &coef[std::size_t(w) * kWinCoef]);
+  }
+  x.assign(plan.num_vars, 0.0);
+  std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
+      p(plan.num_vars), ap(plan.num_vars), dinv(plan.num_vars);
+  const int nb = int(plan.blocks.size());
+  int max_it = 0;
+  double max_res = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res)
+  for (int bi = 0; bi < nb; ++bi) {
+    const BlockDesc& blk = plan.blocks[bi];
+    const int n = frames.count * blk.ew * blk.eh;
+    const int o = blk.var_offset;
+    for (int i = 0; i < n; ++i) variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
+    // Jacobi preconditioner: D + diag(L).
+    for (int i = 0; i < n; ++i) dinv[o + i] = d[o + i];
+    for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
+      for (int i = 0; i < kWin; ++i) {
+        const int v = idx[std::size_t(w) * kWin + i];
+        if (v >= 0) dinv[v] += coef[std::size_t(w) * kWinCoef + tri_index(i, i)];
+      }
+    for (int i = 0; i < n; ++i) dinv[o + i] = dinv[o + i] > 0 ? 1.0 / dinv[o + i] : 0.0;
+    auto matvec = [&](const double* in, double* out) {
+      for (int i = 0; i < n; ++i) out[o + i] = d[o + i] * in[o + i];
+      for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
+        apply_window(&idx[std::size_t(w) * kWin], &coef[std::size_t(w) * kWinCoef], in,
+                     [&](int v, double val) { out[v] += val; });
+    };
+    auto dot = [&](const double* a, const double* c) {
+      double s = 0;
+      for (int i = 0; i < n; ++i) s += a[o + i] * c[o + i];
+      return s;
+    };
+    CgState st;
+    matvec(x.data(), ap.data());
+    for (int i = 0; i < n; ++i) {
+      r[o + i] = b[o + i] - ap[o + i];
+      z[o + i] = dinv[o + i] * r[o + i];
+      p[o + i] = z[o + i];
+    }
+    st.init(dot(b.data(), b.data()), dot(r.data(), z.data()), dot(r.data(), r.data()), params);
+    while (st.running(params)) {
+      matvec(p.data(), ap.data());
+      const double a = st.step_length(dot(p.data(), ap.data()));
+      if (a == 0) break;
+      for (int i = 0; i < n; ++i) {
+        x[o + i] += a * p[o + i];
+        r[o + i] -= a * ap[o + i];
+        z[o + i] = dinv[o + i] * r[o + i];
+      }
+      const double beta = st.next(dot(r.data(), z.data()), dot(r.data(), r.data()));
+      for (int i = 0; i < n; ++i) p[o + i] = z[o + i] + beta * p[o + i];
+    }
+    max_it = std::max(max_it, st.iter);
+    max_res = std::max(max_res, st.relative_residual());
+    write_block_alpha(blk, frames, x.data(), alpha);
+  }
+  stats.max_iterations = max_it;
+  stats.max_rel_residual = max_res;
+}
+
+}  // namespace t3d::cpu

@@ -1,0 +1,253 @@
+#pragma once
+// Per-window matting math written once for both backends (DESIGN.md: one kernel, two backends).
+//
+//  * window_laplacian: Levin, Lischinski & Weiss (2008) closed-form matting. For n pixels with
+//    colours I_i in [0,1]^3, mean mu and covariance S (1/n normalisation),
+//      L(i,j) = delta_ij - (1 + (I_i - mu)^T (S + eps/n * Id)^-1 (I_j - mu)) / n.
+//    Computed in double (divisions only, no transcendental functions) so both backends round alike.
+//  * temporal (KNN) windows, thesis 4.5.2: the pixel and its 8 most similar pixels (5x5 RGB patch
+//    feature) in the block's 3-frame sub-volume; the affinities are weighted by
+//    MK(i,j) = exp(-dist3D(i,j)^2 / (2 sigma^2)), looked up in a host-built table indexed by the
+//    integer squared distance dx^2+dy^2+dt^2 (the same table on both backends).
+//  * apply_window: y += L_w x for one window (the matrix-free SpMV of the block CG).
+#include <cstdint>
+
+#include "core/hostdevice.h"
+#include "core/image_view.h"
+
+namespace t3d::kernels::matting {
+
+constexpr int kWin = 9;                  // pixels per window (3x3, or pixel + 8 neighbours)
+constexpr int kWinCoef = kWin * (kWin + 1) / 2;  // upper triangle of the symmetric 9x9
+constexpr int kMkTable = 128;            // MK table entries (squared distances 0..127)
+constexpr int kMaxFrames = 3;
+
+// Row-major upper-triangle index of (i, j), i <= j.
+T3D_HD inline int tri_index(int i, int j) {
+  if (i > j) {
+    const int t = i;
+    i = j;
+    j = t;
+  }
+  return i * kWin - i * (i - 1) / 2 + (j - i);
+}
+
+// The n x n window Laplacian (n <= 9) of colours col[i] (in [0,1]), written to the upper triangle
+// `coef` (kWinCoef entries, entries for indices >= n left zero).
+T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, double* coef) {
+  for (int k = 0; k < kWinCoef; ++k) coef[k] = 0.0;
+  if (n <= 0) return;
+  double mu[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) mu[c] += col[i][c];
+  for (int c = 0; c < 3; ++c) mu[c] /= n;
+  double d[kWin][3];
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) d[i][c] = col[i][c] - mu[c];
+  double s[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double acc = 0;
+      for (int i = 0; i < n; ++i) acc += d[i][a] * d[i][b];
+      s[a][b] = acc / n;
+    }
+  for (int a = 0; a < 3; ++a) s[a][a] += eps / n;
+  // Inverse of the symmetric 3x3 by its adjugate.
+  const double c00 = s[1][1] * s[2][2] - s[1][2] * s[2][1];
+  const double c01 = s[0][2] * s[2][1] - s[0][1] * s[2][2];
+  const double c02 = s[0][1] * s[1][2] - s[0][2] * s[1][1];
+  const double c11 = s[0][0] * s[2][2] - s[0][2] * s[2][0];
+  const double c12 = s[0][2] * s[1][0] - s[0][0] * s[1][2];
+  const double c22 = s[0][0] * s[1][1] - s[0][1] * s[1][0];
+  const double det = s[0][0] * c00 + s[0][1] * (s[1][2] * s[2][0] - s[1][0] * s[2][2]) +
+                     s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
+  const double inv[3][3] = {{c00 / det, c01 / det, c02 / det},
+                            {c01 / det, c11 / det, c12 / det},
+                            {c02 / det, c12 / det, c22 / det}};
+  for (int i = 0; i < n; ++i) {
+    double m[3];
+    for (int a = 0; a < 3; ++a) m[a] = inv[a][0] * d[i][0] + inv[a][1] * d[i][1] + inv[a][2] * d[i][2];
+    for (int j = i; j < n; ++j) {
+      const double q = m[0] * d[j][0] + m[1] * d[j][1] + m[2] * d[j][2];
+      coef[tri_index(i, j)] = (i == j ? 1.0 : 0.0) - (1.0 + q) / n;
+    }
+  }
+}
+
+// Weights the off-diagonal affinities by mk (row-major n x n) and rebuilds the diagonal so that
+// every row sums to zero again. Choice (the thesis multiplies element-wise only): a plain
+// Hadamard product keeps L PSD but removes the constant vector from its null space, which pulls
+// alpha towards 0 in every unknown region; restoring the degree keeps the matting property
+// "a constant alpha costs nothing" (Levin et al.) while MK still emphasises close neighbours.
+T3D_HD inline void weight_window(const float* mk, int n, double* coef) {
+  double rowsum[kWin] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const int k = tri_index(i, j);
+      coef[k] *= mk[i * kWin + j];
+      rowsum[i] += coef[k];
+      rowsum[j] += coef[k];
+    }
+  for (int i = 0; i < n; ++i) coef[tri_index(i, i)] = -rowsum[i];
+}
+
+// y[idx[i]] += sum_j L(i,j) x[idx[j]] through `add(index, value)` (plain += on the CPU, an atomic
+// add on the GPU). Entries with idx < 0 are absent.
+template <class Add>
+T3D_HD inline void apply_window(const int* idx, const double* coef, const double* x, Add add) {
+  double xv[kWin];
+  for (int i = 0; i < kWin; ++i) xv[i] = idx[i] >= 0 ? x[idx[i]] : 0.0;
+  for (int i = 0; i < kWin; ++i) {
+    if (idx[i] < 0) continue;
+    double acc = 0;
+    for (int j = 0; j < kWin; ++j) acc += coef[tri_index(i, j)] * xv[j];
+    add(idx[i], acc);
+  }
+}
+
+// ----- block systems (one per image block of the trimap partition) -----------------------------
+
+// Trimap label helpers: 0 = background, 255 = foreground, anything else = unknown.
+T3D_HD inline bool is_unknown(std::uint8_t t) { return t != 0 && t != 255; }
+
+// One image block: its rectangle R (alpha written back there) and the extended rectangle E
+// (R plus a margin of context, clipped to the image) whose pixels in every frame are the
+// variables of the block's system: var = var_offset + t*ew*eh + (y-ey)*ew + (x-ex).
+struct BlockDesc {
+  int rx, ry, rw, rh;
+  int ex, ey, ew, eh;
+  int var_offset;
+  int win_offset, win_count;
+};
+
+enum WindowKind : int { kSpatial = 0, kKnn = 1 };
+
+// A window of a block system: a 3x3 spatial window centred at (x, y) of frame t, or the
+// KNN window of the unknown pixel (x, y) of frame t.
+struct WindowDesc {
+  int block, t, x, y, kind;
+};
+
+struct Frames {
+  ImageView<const Rgb8> color[kMaxFrames];
+  ImageView<const std::uint8_t> trimap[kMaxFrames];
+  int count;    // 1 (per-frame closed form) or 3 (previous, current, next)
+  int current;  // index of the frame whose alpha is kept
+};
+
+struct SolveParams {
+  double eps = 1e-7;
+  double lambda = 100.0;
+  int knn = 8;            // neighbours of the KNN window (window size knn + 1 <= 9)
+  int search_radius = 3;  // KNN candidates within +-radius px (and all frames) inside E
+  int max_iter = 300;
+  double tol = 1e-6;      // stop when |r| <= tol * max(|b|, lambda)
+  float mk[kMkTable];     // exp(-d2 / (2 sigma^2)), built on the host
+};
+
+T3D_HD inline float to_unit(std::uint8_t v) { return float(v) * (1.0f / 255.0f); }
+
+T3D_HD inline int var_index(const BlockDesc& b, int t, int x, int y) {
+  return b.var_offset + t * b.ew * b.eh + (y - b.ey) * b.ew + (x - b.ex);
+}
+
+// Squared distance of the 5x5 RGB patches around p and q (image borders clamped), exact integer.
+T3D_HD inline std::int32_t patch_distance(ImageView<const Rgb8> a, int ax, int ay,
+                                          ImageView<const Rgb8> b, int bx, int by) {
+  std::int32_t acc = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const Rgb8 pa = a(clamp_value(ax + dx, 0, a.width - 1), clamp_value(ay + dy, 0, a.height - 1));
+      const Rgb8 pb = b(clamp_value(bx + dx, 0, b.width - 1), clamp_value(by + dy, 0, b.height - 1));
+      const int r = int(pa.r) - int(pb.r), g = int(pa.g) - int(pb.g), bl = int(pa.b) - int(pb.b);
+      acc += r * r + g * g + bl * bl;
+    }
+  return acc;
+}
+
+// Builds one window of a block system: its variable indices (idx, -1 where absent) and its
+// Laplacian coefficients. Deterministic on both backends (integer KNN distances, fixed scan order,
+// ties to the earlier candidate).
+T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
+                                const SolveParams& p, int* idx, double* coef) {
+  int px[kWin], py[kWin], pt[kWin];
+  int n = 0;
+  if (w.kind == kSpatial) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        px[n] = w.x + dx;
+        py[n] = w.y + dy;
+        pt[n] = w.t;
+        ++n;
+      }
+  } else {
+    px[0] = w.x;
+    py[0] = w.y;
+    pt[0] = w.t;
+    n = 1;
+    const int k = p.knn < kWin - 1 ? p.knn : kWin - 1;
+    std::int32_t best[kWin - 1];
+    int cnt = 0;
+    const int x0 = w.x - p.search_radius > b.ex ? w.x - p.search_radius : b.ex;
+    const int x1 = w.x + p.search_radius < b.ex + b.ew - 1 ? w.x + p.search_radius : b.ex + b.ew - 1;
+    const int y0 = w.y - p.search_radius > b.ey ? w.y - p.search_radius : b.ey;
+    const int y1 = w.y + p.search_radius < b.ey + b.eh - 1 ? w.y + p.search_radius : b.ey + b.eh - 1;
+    for (int t = 0; t < f.count; ++t)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          if (t == w.t && x == w.x && y == w.y) continue;
+          const std::int32_t dist = patch_distance(f.color[w.t], w.x, w.y, f.color[t], x, y);
+          if (cnt == k && dist >= best[k - 1]) continue;
+          int pos = cnt < k ? cnt : k - 1;  // insertion (stable: equal distances stay earlier)
+          while (pos > 0 && best[pos - 1] > dist) {
+            best[pos] = best[pos - 1];
+            px[1 + pos] = px[pos];
+            py[1 + pos] = py[pos];
+            pt[1 + pos] = pt[pos];
+            --pos;
+          }
+          best[pos] = dist;
+          px[1 + pos] = x;
+          py[1 + pos] = y;
+          pt[1 + pos] = t;
+          if (cnt < k) ++cnt;
+        }
+    n = 1 + cnt;
+  }
+  float col[kWin][3];
+  for (int i = 0; i < n; ++i) {
+    const Rgb8 c = f.color[pt[i]](px[i], py[i]);
+    col[i][0] = to_unit(c.r);
+    col[i][1] = to_unit(c.g);
+    col[i][2] = to_unit(c.b);
+  }
+  window_laplacian(col, n, p.eps, coef);
+  if (w.kind == kKnn) {
+    float mk[kWin * kWin];
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const int dx = px[i] - px[j], dy = py[i] - py[j], dt = pt[i] - pt[j];
+        const int d2 = dx * dx + dy * dy + dt * dt;
+        mk[i * kWin + j] = d2 < kMkTable ? p.mk[d2] : 0.0f;
+      }
+    weight_window(mk, n, coef);
+  }
+  for (int i = 0; i < kWin; ++i) idx[i] = i < n ? var_index(b, pt[i], px[i], py[i]) : -1;
+}
+
+// Constraint of a variable: lambda on known pixels (D), right-hand side lambda * beta.
+T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, const SolveParams& p,
+                                       int local, double* d, double* rhs, double* x0) {
+  const int plane = b.ew * b.eh;
+  const int t = local / plane;
+  const int r = local - t * plane;
+  const int y = b.ey + r / b.ew, x = b.ex + r % b.ew;
+  const std::uint8_t tri = f.trimap[t](x, y);
+  const double beta = tri == 255 ? 1.0 : 0.0;
+  const bool known = !is_unknown(tri);
+  *d = known ? p.lambda : 0.0;
+  *rhs = known ? p.lambda * beta : 0.0;
+  *x0 = known ? beta : 0.5;
+}
+
+}  // namespace t3d::kernels::matting

@@ -1,0 +1,49 @@
+#pragma once
+// Closed-form matting (Levin, Lischinski & Weiss, PAMI 2008) on a trimap.
+//   minimise alpha^T L alpha + lambda (alpha - beta)^T D (alpha - beta)
+//   <=> (L + lambda D) alpha = lambda beta,
+// L the matting Laplacian of 3x3 windows (epsilon 1e-7), D = 1 on known trimap pixels, beta = 1
+// on known foreground. Trimap: 0 background, 255 foreground, any other value unknown.
+//
+// Two solvers:
+//  * Global (CPU only; the reference): one sparse system restricted to the unknowns'
+//    neighbourhood: the windows are all 3x3 windows (fully inside the image) that touch an unknown
+//    pixel, the variables all pixels of those windows (unknowns and the known pixels within 2 px,
+//    softly constrained by lambda); windows made of known pixels only are dropped (they only tie
+//    known pixels to each other). Solved exactly by Eigen's SimplicialLDLT (sparse Cholesky, AMD
+//    ordering).
+//  * Blocks (CPU and CUDA): the same Laplacian per block of the thesis' trimap partition (4.5.2),
+//    each block grown by a margin of context, solved by Jacobi-preconditioned CG (block_matting.h);
+//    this is the per-frame GPU baseline and the temporal method without temporal neighbours.
+#include <cstdint>
+
+#include "core/device.h"
+#include "core/image.h"
+#include "matting/trimap_blocks_plan.h"
+#include "matting/trimap_blocks.h"
+
+namespace t3d {
+
+enum class ClosedFormSolver { Global, Blocks };
+
+struct ClosedFormOptions {
+  double epsilon = 1e-7;   // colour-line regulariser of each window [0, 1]
+  double lambda = 100.0;   // weight of the trimap constraints (0, 1e6]
+  ClosedFormSolver solver = ClosedFormSolver::Global;
+  // Blocks solver only:
+  PartitionOptions partition;  // thesis 4.5.2 block sizes
+  int margin = 4;              // px of context around each block [0, 32]
+  int max_iter = 300;          // CG iterations per block [1, 100000]
+  double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
+};
+
+// Alpha in [0, 1] (float, on `device`); known trimap pixels get 0 or 1. img and trimap may live
+// on any device (copied where needed). Throws UsageError for bad options or the Global solver on
+// CUDA, std::invalid_argument for size mismatches.
+Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>& trimap,
+                               const ClosedFormOptions& opt = {}, Device device = Device::CPU);
+
+// Validates options (UsageError naming the option).
+void validate(const ClosedFormOptions& opt);
+
+}  // namespace t3d

@@ -1,0 +1,91 @@
+#include "matting/temporal_matting.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/errors.h"
+
+namespace t3d {
+
+using namespace kernels::matting;
+
+void validate(const TemporalMattingOptions& o) {
+  if (!(o.epsilon >= 0 && o.epsilon <= 1)) throw UsageError("temporal matting: epsilon must be in [0, 1]");
+  if (!(o.lambda > 0 && o.lambda <= 1e6)) throw UsageError("temporal matting: lambda must be in (0, 1e6]");
+  if (!(o.sigma > 0 && o.sigma <= 100)) throw UsageError("temporal matting: sigma must be in (0, 100]");
+  if (o.neighbours < 1 || o.neighbours > 8) throw UsageError("temporal matting: neighbours must be in [1, 8]");
+  if (o.search_radius < 1 || o.search_radius > 16)
+    throw UsageError("temporal matting: search_radius must be in [1, 16]");
+  if (o.margin < 0 || o.margin > 32) throw UsageError("temporal matting: margin must be in [0, 32]");
+  if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("temporal matting: max_iter must be in [1, 100000]");
+  if (!(o.tol > 0)) throw UsageError("temporal matting: tol must be positive");
+  if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
+    throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
+}
+
+TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
+    : opt_(opt), solver_(std::make_unique<BlockMattingSolver>()) {
+  validate(opt_);
+}
+
+void TemporalMatting::reset() {
+  solver_ = std::make_unique<BlockMattingSolver>();
+  plan_ = {};
+}
+
+Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFrame& cur,
+                                      const MatteFrame& next_in, Device device) {
+  if (!cur.color || !cur.trimap) throw std::invalid_argument("temporal matting: current frame missing");
+  require_device(device);
+  const MatteFrame prev = prev_in.color && prev_in.trimap ? prev_in : cur;
+  const MatteFrame next = next_in.color && next_in.trimap ? next_in : cur;
+  const MatteFrame fr[3] = {prev, cur, next};
+  const int W = cur.color->width(), H = cur.color->height();
+  for (const MatteFrame& f : fr)
+    if (f.color->width() != W || f.color->height() != H || f.trimap->width() != W ||
+        f.trimap->height() != H)
+      throw std::invalid_argument("temporal matting: frames and trimaps must all be " +
+                                  std::to_string(W) + "x" + std::to_string(H));
+  // Host copies of the trimaps for the partition and the window lists (one small download per
+  // frame on CUDA; the solve itself stays on the device).
+  Image<std::uint8_t> tri_host[3];
+  ImageView<const std::uint8_t> tv[3];
+  for (int t = 0; t < 3; ++t) {
+    if (fr[t].trimap->device() != Device::CPU) tri_host[t] = fr[t].trimap->to(Device::CPU);
+    tv[t] = fr[t].trimap->device() == Device::CPU ? fr[t].trimap->view() : tri_host[t].cview();
+  }
+  const auto rects = partition_trimap(tv[1], opt_.partition);
+  PlanOptions po;
+  po.margin = opt_.margin;
+  po.spatial_windows = opt_.spatial_windows;
+  po.knn_windows = true;
+  plan_ = build_block_plan(rects, tv, 3, po);
+
+  Image<Rgb8> col_d[3];
+  Image<std::uint8_t> tri_d[3];
+  Frames f{};
+  f.count = 3;
+  f.current = 1;
+  for (int t = 0; t < 3; ++t) {
+    if (fr[t].color->device() != device) col_d[t] = fr[t].color->to(device);
+    if (fr[t].trimap->device() != device) tri_d[t] = fr[t].trimap->to(device);
+    f.color[t] = fr[t].color->device() == device ? fr[t].color->cview() : col_d[t].cview();
+    f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
+  }
+  SolveParams sp;
+  sp.eps = opt_.epsilon;
+  sp.lambda = opt_.lambda;
+  sp.knn = opt_.neighbours;
+  sp.search_radius = opt_.search_radius;
+  sp.max_iter = opt_.max_iter;
+  sp.tol = opt_.tol;
+  fill_mk_table(sp, opt_.sigma);
+  Image<float> init(W, H, Device::CPU);
+  for (std::size_t i = 0; i < init.size(); ++i) init.data()[i] = tv[1].data[i] == 255 ? 1.f : 0.f;
+  Image<float> alpha = init.to(device);
+  solver_->solve(plan_, f, sp, alpha.view(), device);
+  synchronize(device);
+  return alpha;
+}
+
+}  // namespace t3d

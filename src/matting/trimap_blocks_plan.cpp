@@ -1,0 +1,55 @@
+#include "matting/trimap_blocks_plan.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace t3d {
+
+using kernels::matting::BlockDesc;
+using kernels::matting::is_unknown;
+using kernels::matting::WindowDesc;
+
+BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
+                           const ImageView<const std::uint8_t>* trimaps, int count,
+                           const PlanOptions& opt) {
+  if (opt.margin < 0) throw std::invalid_argument("matting: block margin must be >= 0");
+  BlockPlan plan;
+  if (count < 1) return plan;
+  const int W = trimaps[0].width, H = trimaps[0].height;
+  for (const BlockRect& r : rects) {
+    BlockDesc b{};
+    b.rx = r.x, b.ry = r.y, b.rw = r.w, b.rh = r.h;
+    b.ex = std::max(0, r.x - opt.margin);
+    b.ey = std::max(0, r.y - opt.margin);
+    b.ew = std::min(W, r.x + r.w + opt.margin) - b.ex;
+    b.eh = std::min(H, r.y + r.h + opt.margin) - b.ey;
+    b.var_offset = plan.num_vars;
+    b.win_offset = int(plan.windows.size());
+    const int bi = int(plan.blocks.size());
+    for (int t = 0; t < count; ++t) {
+      const auto& tri = trimaps[t];
+      if (opt.spatial_windows)
+        for (int y = b.ey + 1; y < b.ey + b.eh - 1; ++y)
+          for (int x = b.ex + 1; x < b.ex + b.ew - 1; ++x) {
+            bool touches = false;
+            for (int dy = -1; dy <= 1 && !touches; ++dy)
+              for (int dx = -1; dx <= 1; ++dx)
+                if (is_unknown(tri(x + dx, y + dy))) {
+                  touches = true;
+                  break;
+                }
+            if (touches) plan.windows.push_back(WindowDesc{bi, t, x, y, kernels::matting::kSpatial});
+          }
+      if (opt.knn_windows)
+        for (int y = b.ey; y < b.ey + b.eh; ++y)
+          for (int x = b.ex; x < b.ex + b.ew; ++x)
+            if (is_unknown(tri(x, y))) plan.windows.push_back(WindowDesc{bi, t, x, y, kernels::matting::kKnn});
+    }
+    b.win_count = int(plan.windows.size()) - b.win_offset;
+    plan.num_vars += count * b.ew * b.eh;
+    plan.blocks.push_back(b);
+  }
+  return plan;
+}
+
+}  // namespace t3d

@@ -1,0 +1,29 @@
+#pragma once
+// Builds the block systems of a frame (kernels/matting/block_matting.h) from the trimap
+// partition: each block's variables are the pixels of its rectangle grown by `margin` px
+// (clipped to the image) in every frame, so that pixels near a block border see the same
+// context as interior ones (no seams: the margin's alpha is solved but discarded).
+// Windows: every 3x3 window inside the grown rectangle that touches an unknown pixel of its frame
+// (closed-form matting restricted to the unknowns' neighbourhood), and, for temporal matting,
+// one KNN window per unknown pixel of the grown rectangle in each frame.
+#include <cstdint>
+#include <vector>
+
+#include "core/image_view.h"
+#include "kernels/matting/block_matting.h"
+#include "matting/trimap_blocks.h"
+
+namespace t3d {
+
+struct PlanOptions {
+  int margin = 4;             // px of context around each block [0, 32]
+  bool spatial_windows = true;
+  bool knn_windows = false;
+};
+
+// trimaps[0..count-1] are host views of each frame's trimap (same size).
+BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
+                           const ImageView<const std::uint8_t>* trimaps, int count,
+                           const PlanOptions& opt);
+
+}  // namespace t3d
