@@ -4,3 +4,6 @@
 add_library(tele3d_matting STATIC
   background_model.cpp preprocess.cpp trimap.cpp foreground_pipeline.cpp)
 target_link_libraries(tele3d_matting PUBLIC tele3d_kernels tele3d_core)
+# Closed-form and temporal matting (thesis 4.5), trimap partitioning ("matting" helper).
+target_sources(tele3d_matting PRIVATE trimap_blocks.cpp trimap_blocks_plan.cpp closed_form.cpp
+  closed_form_laplacian.cpp closed_form_foreground.cpp temporal_matting.cpp)
