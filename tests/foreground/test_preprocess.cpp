@@ -1,0 +1,202 @@
+// Stage 2: shadow detection and hole filling on every device, against the analytic box scene,
+// naive double-precision references written here, and the CPU backend (byte-exact).
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "device_test.h"
+#include "matting/preprocess.h"
+#include "scenes.h"
+
+using namespace t3d;
+using matting::Preprocessor;
+using matting::PreprocessOptions;
+using matting::ShadowGeometry;
+
+namespace {
+
+ShadowGeometry geometry(const test::BoxScene& s) { return {s.fx, s.baseline, s.depth_scale}; }
+
+struct Out {
+  Image<std::uint16_t> filled;
+  Image<std::uint8_t> cls;
+};
+
+Out run(const Preprocessor& p, const Frame* prev, const Frame& cur, const Frame* next,
+        const ShadowGeometry& g, Device d) {
+  auto up = [d](const Frame* f) {
+    Frame o;
+    if (!f) return o;
+    o.color = f->color.to(d);
+    o.depth = f->depth.to(d);
+    return o;
+  };
+  Frame a = up(prev), b = up(&cur), c = up(next);
+  Out o;
+  p.process(prev ? &a : nullptr, b, next ? &c : nullptr, g, o.filled, o.cls);
+  o.filled = o.filled.to(Device::CPU);
+  o.cls = o.cls.to(Device::CPU);
+  return o;
+}
+
+}  // namespace
+
+class PreprocessTest : public test::DeviceTest {};
+
+TEST_P(PreprocessTest, BoxShadowIsShadowAndTakesTheWallDepth) {
+  const test::BoxScene s;
+  ASSERT_GT(s.shadow_width(), 10.0);  // the scene must exercise a real shadow
+  const Frame prev = s.frame(0, true), cur = s.frame(1, true), next = s.frame(2, true);
+  const auto o = run(Preprocessor{}, &prev, cur, &next, geometry(s), device());
+  const auto wall = std::uint16_t(std::lround(s.z_wall * s.depth_scale));
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const bool sh = y >= s.box_y0 && y < s.box_y1 && x >= s.box_x1 && x < s.box_x1 + s.shadow_px();
+      ASSERT_EQ(o.cls(x, y), sh ? kClassShadow : kClassValid) << x << "," << y;
+      ASSERT_EQ(o.filled(x, y), sh ? wall : cur.depth(x, y)) << x << "," << y;
+    }
+}
+
+TEST_P(PreprocessTest, RunsFarFromTheModelAndRunsWithoutAnEdgeAreNoise) {
+  test::BoxScene s;
+  s.shadow = false;
+  Frame f = s.frame(0, true);
+  const int w = int(s.shadow_width());
+  const int y1 = 40, y2 = 50, y3 = 60;
+  for (int x = s.box_x1; x < s.box_x1 + w + 8; ++x) f.depth(x, y1) = 0;  // 8 px too long
+  for (int x = s.box_x1; x < s.box_x1 + w - 8; ++x) f.depth(x, y2) = 0;  // 8 px too short
+  for (int x = s.box_x1; x < s.box_x1 + w + 6; ++x) f.depth(x, y3) = 0;  // 6 px long: shadow
+  for (int x = 0; x < 5; ++x) f.depth(x, 20) = 0;                         // starts at column 0
+  for (int x = 120; x < 123; ++x) f.depth(x, 100) = 0;                    // hole in the flat wall
+  const auto o = run(Preprocessor{}, nullptr, f, nullptr, geometry(s), device());
+  EXPECT_EQ(o.cls(s.box_x1, y1), kClassNoise);
+  EXPECT_EQ(o.cls(s.box_x1, y2), kClassNoise);
+  EXPECT_EQ(o.cls(s.box_x1, y3), kClassShadow);
+  EXPECT_EQ(o.cls(0, 20), kClassNoise);
+  // No occluder (theoretical width 0 < min_shadow_width_px): noise, not shadow.
+  EXPECT_EQ(o.cls(121, 100), kClassNoise);
+  // Every NMD pixel is filled: constant wall colour and depth around -> the wall's depth.
+  const auto wall = std::uint16_t(std::lround(s.z_wall * s.depth_scale));
+  EXPECT_EQ(o.filled(2, 20), wall);
+  EXPECT_EQ(o.filled(121, 100), wall);
+  for (std::size_t i = 0; i < o.filled.size(); ++i) ASSERT_NE(o.filled.data()[i], 0);
+}
+
+TEST_P(PreprocessTest, ShadowFillIsTheTemporalGaussianOfTrimmedMeans) {
+  test::BoxScene s;
+  s.width = 120;
+  // Three frames with different, known pixels right of the shadow on row 50.
+  std::vector<Frame> f;
+  const int vals[3][9] = {{2990, 3004, 2400, 3010, 2996, 3100, 3000, 2950, 3333},
+                          {3000, 3006, 3002, 9000, 2998, 3001, 1000, 2997, 4444},
+                          {3020, 3024, 3018, 3022, 3016, 3030, 3010, 3026, 5555}};
+  for (int t = 0; t < 3; ++t) {
+    f.push_back(s.frame(t, true));
+    const int x0 = s.box_x1 + s.shadow_px();
+    for (int i = 0; i < 9; ++i) f[t].depth(x0 + i, 50) = std::uint16_t(vals[t][i]);
+  }
+  const PreprocessOptions opt;
+  const auto o = run(Preprocessor{opt}, &f[0], f[1], &f[2], geometry(s), device());
+  // Reference: trimmed mean of the first 8 of each frame (9th ignored), Gaussian sigma 1 frame.
+  double acc = 0, wsum = 0;
+  for (int t = 0; t < 3; ++t) {
+    std::vector<double> v(vals[t], vals[t] + 8);
+    std::sort(v.begin(), v.end());
+    double m = 0;
+    for (int i = 1; i < 7; ++i) m += v[i];
+    m /= 6;
+    const double w = std::exp(-double((t - 1) * (t - 1)) / 2.0);
+    acc += w * m;
+    wsum += w;
+  }
+  const double expected = acc / wsum;
+  for (int x = s.box_x1; x < s.box_x1 + s.shadow_px(); ++x) {
+    ASSERT_EQ(o.cls(x, 50), kClassShadow);
+    ASSERT_NEAR(o.filled(x, 50), expected, 0.5 + 1e-3) << x;
+  }
+}
+
+TEST_P(PreprocessTest, NoiseFillIsTheJointBilateralOfThreeFrames) {
+  // Random valid depths and colours, a 3x3 noise hole; reference in double precision.
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> z(2000, 2600), c(0, 255);
+  test::BoxScene s;
+  s.width = 40;
+  s.height = 30;
+  std::vector<Frame> f;
+  for (int t = 0; t < 3; ++t) {
+    Frame fr = s.frame(t, false);
+    for (std::size_t i = 0; i < fr.depth.size(); ++i) {
+      fr.depth.data()[i] = std::uint16_t(z(rng));
+      fr.color.data()[i] = {std::uint8_t(c(rng)), std::uint8_t(c(rng)), std::uint8_t(c(rng))};
+    }
+    f.push_back(std::move(fr));
+  }
+  for (int y = 14; y < 17; ++y) {
+    for (int x = 19; x < 22; ++x) f[1].depth(x, y) = 0;
+    f[1].depth(18, y) = 2600;  // left farther than right: no occluder, so a noise run
+    f[1].depth(22, y) = 2000;
+  }
+  f[0].depth(20, 15) = 0;  // invalid pixels of the neighbours are skipped too
+  PreprocessOptions opt;
+  opt.bilateral_radius = 3;
+  opt.bilateral_sigma_space = 2.f;
+  opt.bilateral_sigma_color = 30.f;
+  const auto o = run(Preprocessor{opt}, &f[0], f[1], &f[2], geometry(s), device());
+  for (int y = 14; y < 17; ++y)
+    for (int x = 19; x < 22; ++x) {
+      ASSERT_EQ(o.cls(x, y), kClassNoise);
+      const Rgb8 c0 = f[1].color(x, y);
+      double acc = 0, wsum = 0;
+      for (int t = 0; t < 3; ++t)
+        for (int dy = -3; dy <= 3; ++dy)
+          for (int dx = -3; dx <= 3; ++dx) {
+            const std::uint16_t d = f[t].depth(x + dx, y + dy);
+            if (d == 0) continue;
+            const Rgb8 q = f[t].color(x + dx, y + dy);
+            const double dr = q.r - c0.r, dg = q.g - c0.g, db = q.b - c0.b;
+            const double w = std::exp(-(dx * dx + dy * dy + (t - 1) * (t - 1)) / 8.0) *
+                             std::exp(-(dr * dr + dg * dg + db * db) / 1800.0);
+            acc += w * d;
+            wsum += w;
+          }
+      ASSERT_NEAR(o.filled(x, y), acc / wsum, 0.5 + 1e-2) << x << "," << y;
+    }
+}
+
+TEST_P(PreprocessTest, MatchesTheCpuBackendExactly) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> z(500, 4500), c(0, 255), hole(0, 7), run_len(1, 25);
+  test::BoxScene s;
+  s.width = 97;
+  s.height = 53;
+  std::vector<Frame> f;
+  for (int t = 0; t < 3; ++t) {
+    Frame fr = s.frame(t, false);
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        fr.depth(x, y) = std::uint16_t(z(rng));
+        fr.color(x, y) = {std::uint8_t(c(rng)), std::uint8_t(c(rng)), std::uint8_t(c(rng))};
+      }
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x)
+        if (hole(rng) == 0)
+          for (int k = run_len(rng); k > 0 && x < s.width; --k, ++x) fr.depth(x, y) = 0;
+    f.push_back(std::move(fr));
+  }
+  const Preprocessor p;
+  const auto ref = run(p, &f[0], f[1], &f[2], geometry(s), Device::CPU);
+  const auto got = run(p, &f[0], f[1], &f[2], geometry(s), device());
+  int shadows = 0, noise = 0;
+  for (std::size_t i = 0; i < ref.cls.size(); ++i) {
+    ASSERT_EQ(got.cls.data()[i], ref.cls.data()[i]) << i;
+    ASSERT_EQ(got.filled.data()[i], ref.filled.data()[i]) << i;
+    shadows += ref.cls.data()[i] == kClassShadow;
+    noise += ref.cls.data()[i] == kClassNoise;
+  }
+  EXPECT_GT(shadows, 0);
+  EXPECT_GT(noise, 0);
+}
+
+T3D_INSTANTIATE_DEVICE_TEST(PreprocessTest);
