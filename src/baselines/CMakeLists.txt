@@ -5,3 +5,5 @@ target_link_libraries(tele3d_baselines PUBLIC tele3d_io tele3d_core ${OpenCV_LIB
 # depth filters (area "depth")
 target_sources(tele3d_baselines PRIVATE filter_methods.cpp filter_opencv.cpp)
 target_link_libraries(tele3d_baselines PUBLIC tele3d_depth)
+# matting baselines (FreeCam-style graph cut)
+target_sources(tele3d_baselines PRIVATE matting_freecam.cpp)
