@@ -2,3 +2,5 @@
 add_library(tele3d_eval STATIC report.cpp)
 target_link_libraries(tele3d_eval PUBLIC tele3d_io tele3d_core Ceres::ceres ${OpenCV_LIBS})
 target_sources(tele3d_eval PRIVATE surface_fit.cpp filter_metrics.cpp shaded_mesh.cpp)  # filtereval
+target_sources(tele3d_eval PRIVATE masks_metrics.cpp masks_eval.cpp)  # foreground
+target_link_libraries(tele3d_eval PUBLIC tele3d_matting)  # foreground: stages 1-3

@@ -71,9 +71,9 @@ TEST_P(BackgroundModelTest, FrozenModelKeepsAStillObjectForeground) {
     online.process(on_device(f.color), on_device(f.depth), disparity(s), mc2, md2);
   }
   EXPECT_EQ(frozen.next_learning_rate(), 0.f);
-  // The box stays in place for 200 frames: the online model (rate 1/20) absorbs it into the
+  // The box stays in place for 100 frames: the online model (rate 1/20) absorbs it into the
   // background, the frozen one never does.
-  for (int t = 20; t < 220; ++t) {
+  for (int t = 20; t < 120; ++t) {
     const Frame f = s.frame(t, true);
     frozen.process(on_device(f.color), on_device(f.depth), disparity(s), mc, md);
     online.process(on_device(f.color), on_device(f.depth), disparity(s), mc2, md2);

@@ -1,0 +1,151 @@
+// Stage 3: boundary map, fusion, morphology and trimap on every device, against geometric
+// properties of rectangles and brute-force references written here, and the CPU backend.
+#include <cstdlib>
+#include <random>
+
+#include "device_test.h"
+#include "kernels/foreground/foreground.h"
+#include "matting/trimap.h"
+
+using namespace t3d;
+using matting::TrimapGenerator;
+using matting::TrimapOptions;
+
+namespace {
+
+Image<std::uint8_t> rect(int w, int h, int x0, int y0, int x1, int y1) {  // [x0,x1] x [y0,y1]
+  Image<std::uint8_t> m(w, h, std::uint8_t(0));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) m(x, y) = 255;
+  return m;
+}
+
+// L1 distance from (x, y) to the nearest pixel with value `v` (brute force; large if none).
+int l1_to(const Image<std::uint8_t>& m, int x, int y, bool v) {
+  int best = 1 << 20;
+  for (int yy = 0; yy < m.height(); ++yy)
+    for (int xx = 0; xx < m.width(); ++xx)
+      if ((m(xx, yy) != 0) == v) best = std::min(best, std::abs(xx - x) + std::abs(yy - y));
+  return best;
+}
+
+}  // namespace
+
+class TrimapTest : public test::DeviceTest {};
+
+TEST_P(TrimapTest, BoundaryOfARectangleIsItsOutline) {
+  const auto m = rect(40, 30, 8, 6, 30, 22);
+  Image<std::uint8_t> b(40, 30, device());
+  const auto dm = on_device(m);
+  mask_boundary(dm.view(), b.view(), 4, device());
+  const auto hb = b.to(Device::CPU);
+  const int wts[5] = {-1, -1, 6, -1, -1};
+  const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      // Reference: the definition, by explicit 5-vectors (the rectangle is far from the border).
+      bool ref = false;
+      for (auto& dir : dirs) {
+        int dot = 0;
+        for (int i = -2; i <= 2; ++i) dot += wts[i + 2] * (m(x + i * dir[0], y + i * dir[1]) ? 1 : 0);
+        ref = ref || dot == 4;
+      }
+      ASSERT_EQ(hb(x, y) != 0, ref) << x << "," << y;
+      // Geometry: away from the corners the boundary is exactly the 1-px outline.
+      const bool near_corner = (std::abs(x - 8) < 3 || std::abs(x - 30) < 3) &&
+                               (std::abs(y - 6) < 3 || std::abs(y - 22) < 3);
+      if (!near_corner) {
+        const bool outline = m(x, y) && (x == 8 || x == 30 || y == 6 || y == 22);
+        ASSERT_EQ(hb(x, y) != 0, outline) << x << "," << y;
+      }
+    }
+}
+
+TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
+  // Depth: a rectangle; colour: the same rectangle shifted, plus a far blob (a colour shadow).
+  const auto d = rect(50, 40, 10, 10, 35, 30);
+  auto c = rect(50, 40, 12, 9, 37, 31);
+  for (int y = 2; y < 5; ++y)
+    for (int x = 44; x < 48; ++x) c(x, y) = 255;
+  for (int y = 18; y < 22; ++y)  // a colour hole deep inside (camouflage)
+    for (int x = 20; x < 24; ++x) c(x, y) = 0;
+  TrimapOptions o;
+  TrimapGenerator gen(o);
+  Image<std::uint8_t> mask, trimap;
+  gen.process(on_device(c), on_device(d), mask, trimap);
+  const auto hm = mask.to(Device::CPU);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 50; ++x) {
+      // Reference: the nearest outline pixel of the depth rectangle within the 7x7 window.
+      bool near = false;
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= 50 || yy >= 40 || !d(xx, yy)) continue;
+          const bool outline = xx == 10 || xx == 35 || yy == 10 || yy == 30;
+          if (outline && dx * dx + dy * dy < 25) near = true;
+        }
+      ASSERT_EQ(hm(x, y), near ? c(x, y) : d(x, y)) << x << "," << y;
+    }
+  // Intersection and union are what they say.
+  for (auto f : {Fusion::Intersection, Fusion::Union}) {
+    o.fusion = f;
+    TrimapGenerator g2(o);
+    g2.process(on_device(c), on_device(d), mask, trimap);
+    const auto h2 = mask.to(Device::CPU);
+    for (std::size_t i = 0; i < h2.size(); ++i) {
+      const bool a = c.data()[i] != 0, b = d.data()[i] != 0;
+      ASSERT_EQ(h2.data()[i] != 0, f == Fusion::Intersection ? (a && b) : (a || b));
+    }
+  }
+}
+
+TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
+  // Random blobs away from the border; erosion/dilation by the 5x5 diamond twice equals the
+  // L1 ball of radius 4 (Minkowski sum of diamonds), computed by brute force.
+  std::mt19937 rng(2);
+  std::bernoulli_distribution on(0.5);
+  Image<std::uint8_t> m(36, 28, std::uint8_t(0));
+  for (int y = 6; y < 22; ++y)
+    for (int x = 6; x < 30; ++x) m(x, y) = on(rng) || (x > 10 && x < 24 && y > 9 && y < 19) ? 255 : 0;
+  TrimapGenerator gen;  // fusion irrelevant: colour = depth = m, so every mode gives m
+  Image<std::uint8_t> mask, trimap;
+  gen.process(on_device(m), on_device(m), mask, trimap);
+  const auto ht = trimap.to(Device::CPU);
+  const auto hm = mask.to(Device::CPU);
+  for (int y = 0; y < 28; ++y)
+    for (int x = 0; x < 36; ++x) {
+      ASSERT_EQ(hm(x, y), m(x, y));
+      const bool eroded = l1_to(m, x, y, false) > 4;
+      const bool dilated = l1_to(m, x, y, true) <= 4;
+      const int expected = eroded ? 255 : (dilated ? 128 : 0);
+      ASSERT_EQ(ht(x, y), expected) << x << "," << y;
+    }
+}
+
+TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
+  std::mt19937 rng(9);
+  std::bernoulli_distribution on(0.4);
+  Image<std::uint8_t> c(83, 61, Device::CPU), d(83, 61, Device::CPU);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    c.data()[i] = on(rng) ? 255 : 0;
+    d.data()[i] = (i / 83) % 20 > 5 && (i % 83) % 30 > 4 ? 255 : (on(rng) ? 255 : 0);
+  }
+  for (auto f : {Fusion::Intersection, Fusion::Union, Fusion::Adaptive}) {
+    TrimapOptions o;
+    o.fusion = f;
+    TrimapGenerator ref(o), dev(o);
+    Image<std::uint8_t> rm, rt, dm, dt;
+    ref.process(c, d, rm, rt);
+    dev.process(on_device(c), on_device(d), dm, dt);
+    const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
+    const auto hb = dev.boundary().to(Device::CPU);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      ASSERT_EQ(hm.data()[i], rm.data()[i]);
+      ASSERT_EQ(ht.data()[i], rt.data()[i]);
+      ASSERT_EQ(hb.data()[i], ref.boundary().data()[i]);
+    }
+  }
+}
+
+T3D_INSTANTIATE_DEVICE_TEST(TrimapTest);
