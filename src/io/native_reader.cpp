@@ -70,6 +70,14 @@ class NativeReader : public SequenceReader {
       throw InputError(fname, "depth_scale must be positive");
     if (info_.frames <= 0) throw InputError(fname, "sequence has no frames");
     if (!(info_.fps > 0)) throw InputError(fname, "fps must be positive");
+    // Every listed frame must be there (cheap to check now; a convert then fails before writing).
+    for (int i = 0; i < info_.frames; ++i)
+      for (const char* sub : {"color", "depth"}) {
+        const fs::path p = root / sub / (frame_name(i) + ".png");
+        if (!fs::exists(p))
+          throw InputError(p.string(), "frame " + std::to_string(i) + " of " + std::to_string(info_.frames) +
+                                           " (sequence.json) is listed but the file is missing");
+      }
     const fs::path meta = root / "gt/meta.json";
     if (fs::exists(meta)) {
       try {

@@ -45,9 +45,12 @@ std::unique_ptr<SequenceReader> open_sequence(const std::string& path, const Rea
     if (p.filename() == "sequence.json") p = p.parent_path();
     return detail::open_native(p.string(), options);
   }
-  if (format == "tum") {
-    if (!fs::is_directory(p)) p = p.parent_path();
-    return detail::open_tum(p.string(), options);
+  if (format == "tum") {  // falls through to the pair reader for the single-frame layout
+    // The list files (rgb.txt, depth.txt, associations.txt), or a folder holding them; else the
+    // single-frame layout (X_color.png + X_depth.png) of a TUM frame.
+    const bool list = fs::is_directory(p) ? fs::exists(p / "rgb.txt") || fs::exists(p / "associations.txt")
+                                          : p.extension() == ".txt";
+    if (list) return detail::open_tum(p.string(), options);
   }
   return detail::open_pairs(p.string(), format, options);
 }

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +15,8 @@ namespace t3d::io {
 
 struct ReaderOptions {
   std::string format = "auto";  // auto | tele3d | tum | nyu | sun | pcl | icl | pairs
-  float depth_scale = 0.f;      // override (pairs: required unless 0 -> 1000)
+  float depth_scale = 0.f;      // override, units per metre of the stored values (raw-16 formats);
+                                // pairs: 0 -> 1000 (millimetres)
   std::optional<Intrinsics> intrinsics;  // override the format's default intrinsics
 };
 
@@ -29,6 +31,9 @@ class SequenceReader {
   virtual std::optional<GroundTruthFrame> ground_truth(int /*index*/) { return std::nullopt; }
   // Scene-level ground truth (gt/meta.json); null when absent.
   virtual nlohmann::json meta() const { return nullptr; }
+  // Assumptions the reader made (default intrinsics of an unknown sensor, a list longer than the
+  // files present, ...), for `tele3d info` and logs.
+  virtual std::vector<std::string> notes() const { return {}; }
 };
 
 // Opens `path` with the reader for `options.format` (detected from the path when "auto").

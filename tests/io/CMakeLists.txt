@@ -1,1 +1,1 @@
-tele3d_add_test(io HOST test_sequence_writer.cpp LIBS tele3d_io)
+tele3d_add_test(io HOST test_sequence_writer.cpp test_real_data.cpp test_bad_input.cpp LIBS tele3d_io ${OpenCV_LIBS})
