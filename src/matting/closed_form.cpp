@@ -18,6 +18,8 @@ void validate(const ClosedFormOptions& o) {
   if (!(o.epsilon >= 0 && o.epsilon <= 1)) throw UsageError("closed-form: epsilon must be in [0, 1]");
   if (!(o.lambda > 0 && o.lambda <= 1e6)) throw UsageError("closed-form: lambda must be in (0, 1e6]");
   if (o.margin < 0 || o.margin > 32) throw UsageError("closed-form: margin must be in [0, 32]");
+  if (o.max_margin < o.margin || o.max_margin > 64)
+    throw UsageError(std::string("closed-form") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("closed-form: max_iter must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("closed-form: tol must be positive");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
@@ -117,6 +119,7 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   const ImageView<const std::uint8_t> tv = tri_host.view();
   PlanOptions po;
   po.margin = o.margin;
+  po.max_margin = o.max_margin;
   po.spatial_windows = true;
   po.knn_windows = false;
   const BlockPlan plan = build_block_plan(rects, &tv, 1, po);

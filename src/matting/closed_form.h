@@ -32,7 +32,8 @@ struct ClosedFormOptions {
   ClosedFormSolver solver = ClosedFormSolver::Global;
   // Blocks solver only:
   PartitionOptions partition;  // thesis 4.5.2 block sizes
-  int margin = 4;              // px of context around each block [0, 32]
+  int margin = 6;              // px of context around each block [0, 32]
+  int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
 };

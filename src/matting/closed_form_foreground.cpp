@@ -80,8 +80,16 @@ ForegroundEstimate estimate_foreground(const Image<Rgb8>& img, const Image<float
             trip.emplace_back(2 * vp + k, 2 * vq + k, -w);
             trip.emplace_back(2 * vq + k, 2 * vp + k, -w);
           } else {
+            // A fixed partner holds I, which is its F only where alpha is 1 and its B only where
+            // alpha is 0; elsewhere the layer is undetermined there and the pair is dropped.
             const int v = vp >= 0 ? vp : vq;
             const std::size_t fixed = vp >= 0 ? q : p;
+            const float af = alpha.data()[fixed];
+            const bool meaningful = k == 0 ? af >= o.alpha_high : af <= o.alpha_low;
+            if (!meaningful) {
+              trip.emplace_back(2 * v + k, 2 * v + k, -w);  // undo the diagonal added above
+              continue;
+            }
             for (int c = 0; c < 3; ++c) rhs(2 * v + k, c) += w * colour(fixed, c);
           }
         }

@@ -17,6 +17,8 @@ void validate(const TemporalMattingOptions& o) {
   if (o.search_radius < 1 || o.search_radius > 16)
     throw UsageError("temporal matting: search_radius must be in [1, 16]");
   if (o.margin < 0 || o.margin > 32) throw UsageError("temporal matting: margin must be in [0, 32]");
+  if (o.max_margin < o.margin || o.max_margin > 64)
+    throw UsageError(std::string("temporal matting") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("temporal matting: max_iter must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("temporal matting: tol must be positive");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
@@ -57,6 +59,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   const auto rects = partition_trimap(tv[1], opt_.partition);
   PlanOptions po;
   po.margin = opt_.margin;
+  po.max_margin = opt_.max_margin;
   po.spatial_windows = opt_.spatial_windows;
   po.knn_windows = true;
   plan_ = build_block_plan(rects, tv, 3, po);

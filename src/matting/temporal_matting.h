@@ -10,8 +10,8 @@
 //    8 nearest pixels by the 5x5 RGB patch distance, searched in the block's sub-volume within
 //    +-search_radius px and all 3 frames (the thesis: "most similar within a local spatiotemporal
 //    window centred at p"; MK = exp(-d^2/4) is already below 0.1 beyond 3 px); the 9x9 affinity
-//    of their mean and covariance (epsilon/9 as in the 3x3 case), off-diagonals weighted by
-//    MK(i,j) = exp(-dist3D^2 / (2 sigma^2)), the diagonal rebuilt so rows sum to zero
+//    of their mean and covariance (epsilon/9 as in the 3x3 case), weighted element-wise by
+//    MK(i,j) = exp(-dist3D^2 / (2 sigma^2)), then double-centred so rows sum to zero
 //    (matting_impl.h, weight_window, says why);
 //  * plus (spatial_windows, default on) the 3x3 closed-form windows of every frame that touch an
 //    unknown pixel. Choice: KNN windows alone can leave a cluster of unknowns with no path to a
@@ -39,7 +39,8 @@ struct TemporalMattingOptions {
   int search_radius = 3;       // KNN search window, px [1, 16]
   bool spatial_windows = true; // add the 3x3 windows (see above)
   PartitionOptions partition;  // 32x24 at 640x480, split above 100 unknowns
-  int margin = 4;              // px of context around each block [0, 32]
+  int margin = 6;              // px of context around each block [0, 32]
+  int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
 };

@@ -1,7 +1,8 @@
 #pragma once
 // Builds the block systems of a frame (kernels/matting/block_matting.h) from the trimap
 // partition: each block's variables are the pixels of its rectangle grown by `margin` px
-// (clipped to the image) in every frame, so that pixels near a block border see the same
+// (clipped to the image; grown further, up to max_margin, until it holds known foreground and
+// background of the current frame) in every frame, so that pixels near a block border see the same
 // context as interior ones (no seams: the margin's alpha is solved but discarded).
 // Windows: every 3x3 window inside the grown rectangle that touches an unknown pixel of its frame
 // (closed-form matting restricted to the unknowns' neighbourhood), and, for temporal matting,
@@ -17,6 +18,8 @@ namespace t3d {
 
 struct PlanOptions {
   int margin = 4;             // px of context around each block [0, 32]
+  int max_margin = 16;        // context grown (2 px steps) up to this until the current frame's
+                              // known FG and BG are both inside [margin, 64]
   bool spatial_windows = true;
   bool knn_windows = false;
 };

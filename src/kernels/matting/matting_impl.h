@@ -74,21 +74,26 @@ T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, do
   }
 }
 
-// Weights the off-diagonal affinities by mk (row-major n x n) and rebuilds the diagonal so that
-// every row sums to zero again. Choice (the thesis multiplies element-wise only): a plain
-// Hadamard product keeps L PSD but removes the constant vector from its null space, which pulls
-// alpha towards 0 in every unknown region; restoring the degree keeps the matting property
-// "a constant alpha costs nothing" (Levin et al.) while MK still emphasises close neighbours.
+// Weights the window Laplacian element-wise by mk (row-major n x n; the thesis' Hadamard product)
+// and then double-centres it, L' = P (MK o L) P with P = I - 11^T/n. Choice: the Hadamard
+// product alone is PSD (Schur product theorem) but drops the constant vector from the null space,
+// which pulls alpha towards 0 in every unknown region; rebuilding the diagonal from the row sums
+// restores the null space but is indefinite in practice (negative affinities). The centring keeps
+// both: L' is congruent to a PSD matrix (so PSD) and L' 1 = 0 ("a constant alpha costs nothing").
 T3D_HD inline void weight_window(const float* mk, int n, double* coef) {
-  double rowsum[kWin] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double m[kWin][kWin];
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const int k = tri_index(i, j);
-      coef[k] *= mk[i * kWin + j];
-      rowsum[i] += coef[k];
-      rowsum[j] += coef[k];
-    }
-  for (int i = 0; i < n; ++i) coef[tri_index(i, i)] = -rowsum[i];
+    for (int j = 0; j < n; ++j) m[i][j] = coef[tri_index(i, j)] * mk[i * kWin + j];
+  double row[kWin], all = 0;
+  for (int i = 0; i < n; ++i) {
+    double r = 0;
+    for (int j = 0; j < n; ++j) r += m[i][j];
+    row[i] = r / n;
+    all += r;
+  }
+  all /= double(n) * n;
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) coef[tri_index(i, j)] = m[i][j] - row[i] - row[j] + all;
 }
 
 // y[idx[i]] += sum_j L(i,j) x[idx[j]] through `add(index, value)` (plain += on the CPU, an atomic

@@ -1,0 +1,115 @@
+// The block PCG solver against an exact dense solve of the same systems (Eigen LDLT), on every
+// device, and CPU/CUDA parity of temporal matting.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "device_test.h"
+#include "matting/temporal_matting.h"
+#include "synthetic_matte.h"
+
+using namespace t3d;
+using namespace t3d::kernels::matting;
+
+namespace {
+
+// Dense (L + lambda D) and lambda beta of one block, assembled from the shared window math.
+void dense_system(const BlockPlan& plan, int bi, const Frames& f, const SolveParams& p,
+                  Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+  const BlockDesc& blk = plan.blocks[bi];
+  const int n = f.count * blk.ew * blk.eh;
+  A = Eigen::MatrixXd::Zero(n, n);
+  b = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    double d, rhs, x0;
+    variable_constraint(blk, f, p, i, &d, &rhs, &x0);
+    A(i, i) += d;
+    b(i) = rhs;
+  }
+  for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
+    int idx[kWin];
+    double coef[kWinCoef];
+    build_window(plan.windows[w], blk, f, p, idx, coef);
+    for (int i = 0; i < kWin; ++i)
+      for (int j = 0; j < kWin; ++j)
+        if (idx[i] >= 0 && idx[j] >= 0)
+          A(idx[i] - blk.var_offset, idx[j] - blk.var_offset) += coef[tri_index(i, j)];
+  }
+}
+
+struct Seq {
+  test::SyntheticMatte f[3];
+};
+
+Seq noisy_sequence(int w, int h, float noise) {
+  return {{test::soft_disk(w, h, h * 0.3f, 3.f, 3.f, noise, 1, -1.f),
+           test::soft_disk(w, h, h * 0.3f, 3.f, 3.f, noise, 2, 0.f),
+           test::soft_disk(w, h, h * 0.3f, 3.f, 3.f, noise, 3, 1.f)}};
+}
+
+}  // namespace
+
+class BlockSolver : public test::DeviceTest {};
+
+TEST_P(BlockSolver, MatchesDenseSolve) {
+  const Seq s = noisy_sequence(48, 36, 4.f);
+  TemporalMattingOptions o;
+  o.partition.base_width = 60;  // bigger blocks at this small size: ~ a dozen blocks
+  o.partition.base_height = 45;
+  o.max_iter = 5000;
+  o.tol = 1e-13;
+  TemporalMatting tm(o);
+  Image<Rgb8> c[3];
+  Image<std::uint8_t> t[3];
+  for (int i = 0; i < 3; ++i) {
+    c[i] = on_device(s.f[i].color);
+    t[i] = on_device(s.f[i].trimap);
+  }
+  tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
+  const std::vector<double> x = tm.last_solution();
+  const BlockPlan& plan = tm.last_plan();
+  ASSERT_GE(plan.blocks.size(), 4u);
+  Frames f{};
+  for (int i = 0; i < 3; ++i) {
+    f.color[i] = s.f[i].color.cview();
+    f.trimap[i] = s.f[i].trimap.cview();
+  }
+  f.count = 3;
+  f.current = 1;
+  SolveParams p;
+  p.eps = o.epsilon;
+  p.lambda = o.lambda;
+  fill_mk_table(p, o.sigma);
+  double worst = 0;
+  for (std::size_t bi = 0; bi < plan.blocks.size(); ++bi) {
+    Eigen::MatrixXd A;
+    Eigen::VectorXd b;
+    dense_system(plan, int(bi), f, p, A, b);
+    const Eigen::VectorXd ref = A.ldlt().solve(b);
+    for (int i = 0; i < ref.size(); ++i)
+      worst = std::max(worst, std::abs(ref[i] - x[plan.blocks[bi].var_offset + i]));
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(BlockSolverParity, CpuAndCudaAgree) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  const Seq s = noisy_sequence(160, 120, 6.f);
+  TemporalMatting cpu_tm, gpu_tm;
+  const Image<float> a_cpu = cpu_tm.process({&s.f[0].color, &s.f[0].trimap},
+                                            {&s.f[1].color, &s.f[1].trimap},
+                                            {&s.f[2].color, &s.f[2].trimap}, Device::CPU);
+  const Image<float> a_gpu = gpu_tm.process({&s.f[0].color, &s.f[0].trimap},
+                                            {&s.f[1].color, &s.f[1].trimap},
+                                            {&s.f[2].color, &s.f[2].trimap}, Device::CUDA)
+                                 .to(Device::CPU);
+  float worst = 0;
+  for (std::size_t i = 0; i < a_cpu.size(); ++i)
+    worst = std::max(worst, std::abs(a_cpu.data()[i] - a_gpu.data()[i]));
+  std::printf("temporal matting CPU/CUDA max |dalpha| = %.3g (CG iterations %d / %d)\n", worst,
+              cpu_tm.stats().max_iterations, gpu_tm.stats().max_iterations);
+  EXPECT_LT(worst, 1e-4);
+}
+
+T3D_INSTANTIATE_DEVICE_TEST(BlockSolver);

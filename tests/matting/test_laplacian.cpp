@@ -1,0 +1,109 @@
+// Matting Laplacian properties (Levin et al. 2008) for the 3x3 windows and the thesis' KNN
+// windows: symmetric, PSD, constants in the null space (rows sum to zero).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "kernels/matting/matting_impl.h"
+#include "matting/closed_form_laplacian.h"
+
+using namespace t3d;
+using namespace t3d::kernels::matting;
+
+namespace {
+Image<Rgb8> random_image(int w, int h, unsigned seed) {
+  Image<Rgb8> img(w, h, Device::CPU);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> u(0, 255);
+  for (std::size_t i = 0; i < img.size(); ++i)
+    img.data()[i] = {std::uint8_t(u(rng)), std::uint8_t(u(rng)), std::uint8_t(u(rng))};
+  return img;
+}
+}  // namespace
+
+TEST(MattingLaplacian, SymmetricPsdConstantNullSpace) {
+  for (double eps : {1e-7, 1e-3}) {
+    const Image<Rgb8> img = random_image(7, 6, 3);
+    const Eigen::MatrixXd L = Eigen::MatrixXd(matting_laplacian(img, eps));
+    EXPECT_LT((L - L.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(L.rows());
+    EXPECT_LT((L * ones).cwiseAbs().maxCoeff(), 1e-8) << "row sums must be 0";
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(L);
+    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-8 * es.eigenvalues().maxCoeff());
+  }
+}
+
+TEST(MattingLaplacian, WindowMatchesLevinDefinition) {
+  // Oracle: the definition evaluated with Eigen in double, independent of the closed-form
+  // adjugate inverse of window_laplacian.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  float col[kWin][3];
+  Eigen::Matrix<double, 9, 3> I;
+  for (int i = 0; i < kWin; ++i)
+    for (int c = 0; c < 3; ++c) I(i, c) = col[i][c] = u(rng);
+  const double eps = 1e-3;
+  double coef[kWinCoef];
+  window_laplacian(col, kWin, eps, coef);
+  const Eigen::RowVector3d mu = I.colwise().mean();
+  const Eigen::Matrix<double, 9, 3> D = I.rowwise() - mu;
+  const Eigen::Matrix3d S = D.transpose() * D / 9.0 + eps / 9.0 * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, 9, 9> ref =
+      Eigen::Matrix<double, 9, 9>::Identity() -
+      (Eigen::Matrix<double, 9, 9>::Ones() + D * S.inverse() * D.transpose()) / 9.0;
+  for (int i = 0; i < kWin; ++i)
+    for (int j = 0; j < kWin; ++j) EXPECT_NEAR(coef[tri_index(i, j)], ref(i, j), 1e-9);
+}
+
+TEST(MattingLaplacian, KnnWindowKeepsZeroRowSums) {
+  // A 3-frame block of random colour: every KNN window's weighted Laplacian is symmetric with
+  // zero row sums, and MK weights shrink the magnitude of each off-diagonal affinity.
+  Image<Rgb8> c0 = random_image(12, 10, 11), c1 = random_image(12, 10, 12), c2 = random_image(12, 10, 13);
+  Image<std::uint8_t> tri(12, 10, std::uint8_t(128));
+  Frames f{};
+  f.color[0] = c0.cview(), f.color[1] = c1.cview(), f.color[2] = c2.cview();
+  for (int t = 0; t < 3; ++t) f.trimap[t] = tri.cview();
+  f.count = 3;
+  f.current = 1;
+  SolveParams p;
+  for (int d2 = 0; d2 < kMkTable; ++d2) p.mk[d2] = float(std::exp(-d2 / 4.0));
+  const BlockDesc b{0, 0, 12, 10, 0, 0, 12, 10, 0, 0, 0};
+  for (int y = 2; y < 8; y += 3)
+    for (int x = 2; x < 10; x += 3) {
+      int idx[kWin];
+      double coef[kWinCoef];
+      build_window(WindowDesc{0, 1, x, y, kKnn}, b, f, p, idx, coef);
+      for (int i = 0; i < kWin; ++i) {
+        ASSERT_GE(idx[i], 0);
+        double s = 0;
+        for (int j = 0; j < kWin; ++j) s += coef[tri_index(i, j)];
+        EXPECT_NEAR(s, 0.0, 1e-9);
+      }
+      EXPECT_EQ(idx[0], 1 * 120 + y * 12 + x);  // the window's own pixel comes first
+      for (int i = 1; i < kWin; ++i) EXPECT_NE(idx[i], idx[0]);
+    }
+}
+
+TEST(MattingLaplacian, KnnFindsIdenticalPatchInOtherFrame) {
+  // Frames 0 and 2 are copies of frame 1 shifted by (+1, 0): the best match of (x, y) in frame 1
+  // is (x + 1, y) in frames 0 and 2 (patch distance 0).
+  Image<Rgb8> c1 = random_image(20, 16, 21);
+  Image<Rgb8> c0(20, 16, Device::CPU);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 20; ++x) c0(x, y) = c1(std::max(0, x - 1), y);
+  Image<std::uint8_t> tri(20, 16, std::uint8_t(128));
+  Frames f{};
+  f.color[0] = c0.cview(), f.color[1] = c1.cview(), f.color[2] = c0.cview();
+  for (int t = 0; t < 3; ++t) f.trimap[t] = tri.cview();
+  f.count = 3;
+  f.current = 1;
+  SolveParams p;
+  for (int d2 = 0; d2 < kMkTable; ++d2) p.mk[d2] = float(std::exp(-d2 / 4.0));
+  const BlockDesc b{0, 0, 20, 16, 0, 0, 20, 16, 0, 0, 0};
+  int idx[kWin];
+  double coef[kWinCoef];
+  build_window(WindowDesc{0, 1, 9, 8, kKnn}, b, f, p, idx, coef);
+  EXPECT_EQ(idx[1], 0 * 320 + 8 * 20 + 10);
+  EXPECT_EQ(idx[2], 2 * 320 + 8 * 20 + 10);
+}

@@ -1,0 +1,73 @@
+// Trimap partitioning rules (thesis 4.5.2).
+#include <gtest/gtest.h>
+
+#include "core/image.h"
+#include "matting/trimap_blocks.h"
+
+using namespace t3d;
+
+TEST(Partition, FullyUnknownSplitsTo8x6Blocks) {
+  // 32x24 = 768 unknowns > 100 -> 16x12 = 192 > 100 -> 8x6 = 48 <= 100.
+  Image<std::uint8_t> tri(640, 480, std::uint8_t(128));
+  const auto blocks = partition_trimap(tri.view());
+  ASSERT_EQ(blocks.size(), std::size_t(400 * 16));
+  Image<int> cover(640, 480, 0);
+  for (const auto& b : blocks) {
+    EXPECT_EQ(b.w, 8);
+    EXPECT_EQ(b.h, 6);
+    for (int y = b.y; y < b.y + b.h; ++y)
+      for (int x = b.x; x < b.x + b.w; ++x) cover(x, y)++;
+  }
+  for (std::size_t i = 0; i < cover.size(); ++i) ASSERT_EQ(cover.data()[i], 1);
+}
+
+TEST(Partition, NoUnknownsNoBlocks) {
+  Image<std::uint8_t> tri(640, 480, std::uint8_t(0));
+  for (int x = 0; x < 640; ++x) tri(x, 300) = 255;
+  EXPECT_TRUE(partition_trimap(tri.view()).empty());
+}
+
+TEST(Partition, SplitsOnlyAboveThreshold) {
+  Image<std::uint8_t> tri(640, 480, std::uint8_t(0));
+  // Block (0,0): exactly 100 unknowns -> kept whole. Block (32,0): 101 -> four children, of
+  // which only those holding unknowns are kept.
+  int n = 0;
+  for (int y = 0; y < 24 && n < 100; ++y)
+    for (int x = 0; x < 32 && n < 100; ++x, ++n) tri(x, y) = 128;
+  n = 0;
+  for (int y = 0; y < 24 && n < 101; ++y)
+    for (int x = 32; x < 64 && n < 101; ++x, ++n) tri(x, y) = 128;
+  const auto blocks = partition_trimap(tri.view());
+  ASSERT_GE(blocks.size(), 2u);
+  EXPECT_EQ(blocks[0].x, 0);
+  EXPECT_EQ(blocks[0].w, 32);
+  EXPECT_EQ(blocks[0].h, 24);
+  // 101 unknowns fill rows 0..2 (96) and 5 of row 3: all in the top half (rows 0..11), so the
+  // top-left and top-right 16x12 children hold 53 and 48; the bottom children are dropped.
+  ASSERT_EQ(blocks.size(), 3u);
+  EXPECT_EQ(blocks[1].x, 32);
+  EXPECT_EQ(blocks[1].w, 16);
+  EXPECT_EQ(blocks[1].h, 12);
+  EXPECT_EQ(blocks[2].x, 48);
+  EXPECT_EQ(blocks[2].y, 0);
+}
+
+TEST(Partition, BlockSizeScalesWithResolution) {
+  int bw, bh;
+  scaled_block_size(1280, 960, {}, bw, bh);
+  EXPECT_EQ(bw, 64);
+  EXPECT_EQ(bh, 48);
+  scaled_block_size(320, 240, {}, bw, bh);
+  EXPECT_EQ(bw, 16);
+  EXPECT_EQ(bh, 12);
+  // Image sizes that are not multiples: edge blocks are clipped and everything is covered.
+  Image<std::uint8_t> tri(100, 70, std::uint8_t(128));
+  const auto blocks = partition_trimap(tri.view());
+  long area = 0;
+  for (const auto& b : blocks) {
+    EXPECT_LE(b.x + b.w, 100);
+    EXPECT_LE(b.y + b.h, 70);
+    area += long(b.w) * b.h;
+  }
+  EXPECT_EQ(area, 100L * 70L);
+}
