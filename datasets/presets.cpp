@@ -12,7 +12,7 @@ namespace {
 std::vector<ParamSpec> sensor_specs() {
   return {
       {"noise", 1, 0, 10, "scale of the axial and lateral noise (0 = noise-free, still quantized)"},
-      {"noise_correlation", 1.5, 0, 6, "spatial correlation of the depth noise, Gaussian sigma in px"},
+      {"noise_correlation", 4, 0, 8, "spatial correlation of the depth noise, Gaussian sigma in px"},
       {"colour_noise", 1.5, 0, 50, "colour sensor noise, std in 8-bit levels"},
       {"misregistration", 1, 0, 2, "colour-depth misregistration at depth edges, px"},
       {"dropout", 0.15, 0, 1, "probability of a dropout on a depth-edge pixel"},

@@ -16,7 +16,7 @@ struct SensorParams {
   float baseline = 0.075f;         // IR camera - projector distance, metres
   float subpixel = 8.f;            // disparity quantized to 1/subpixel px
   float noise_scale = 1.f;         // multiplies sigma_z and sigma_L (0 = noise-free)
-  float noise_correlation = 1.5f;  // Gaussian sigma (px) of the noise's spatial correlation
+  float noise_correlation = 4.f;    // Gaussian sigma (px) of the noise's spatial correlation
   float colour_noise = 1.5f;       // colour sensor noise, std in 8-bit levels
   float misregistration = 1.f;     // colour-depth misregistration at depth edges, px (<= 2)
   float dropout = 0.15f;           // probability of a dropout on a depth-edge pixel

@@ -72,12 +72,13 @@ TEST_P(WallDistance, AxialNoiseStdMatchesNguyenModel) {
   }
   const double mean = s / n, sd = std::sqrt(s2 / n - mean * mean);
   EXPECT_NEAR(sd, sigma_z_reference(z), 0.15 * sigma_z_reference(z)) << "z = " << z;
-  // Independent in time: the next frame's noise is uncorrelated with this one's.
+  // Independent in time: the next frame's noise is uncorrelated with this one's (measured with
+  // the spatial correlation off, so that the pixels are independent samples).
   GenOptions o;
   o.width = 320;
   o.height = 240;
   o.frames = 2;
-  o.params = {{"distance", std::to_string(z)}, {"focal", "580"}};
+  o.params = {{"distance", std::to_string(z)}, {"focal", "580"}, {"noise_correlation", "0"}};
   auto g = make_generator("wall", o);
   SynthFrame a, b;
   g->render(0, a, {false, false, true});
@@ -87,7 +88,7 @@ TEST_P(WallDistance, AxialNoiseStdMatchesNguyenModel) {
     const double x = a.debug.noisy_m.data()[i] - z, y = b.debug.noisy_m.data()[i] - z;
     c += x * y, va += x * x, vb += y * y;
   }
-  EXPECT_LT(std::fabs(c / std::sqrt(va * vb)), 0.05);
+  EXPECT_LT(std::fabs(c / std::sqrt(va * vb)), 0.02);  // 5 standard errors
 }
 
 INSTANTIATE_TEST_SUITE_P(Metres, WallDistance, ::testing::Values(1.0, 2.0, 3.0));
@@ -107,8 +108,8 @@ std::pair<int, int> level_changes(const Image<std::uint16_t>& d) {
 TEST(SlantedWall, EqualDepthStripesRunPerpendicularToTheSlant) {
   // Turned about the vertical axis, depth changes along x: stripes are vertical, so levels
   // change mostly between horizontal neighbours; turned about the horizontal axis, the reverse.
-  const auto yawed = render_one("wall", {{"distance", "2"}, {"yaw", "35"}, {"focal", "580"}}, 320, 240);
-  const auto pitched = render_one("wall", {{"distance", "2"}, {"pitch", "35"}, {"focal", "580"}}, 320, 240);
+  const auto yawed = render_one("wall", {{"distance", "1.5"}, {"yaw", "45"}, {"focal", "580"}}, 320, 240);
+  const auto pitched = render_one("wall", {{"distance", "1.5"}, {"pitch", "45"}, {"focal", "580"}}, 320, 240);
   const auto [h1, v1] = level_changes(yawed.frame.depth);
   const auto [h2, v2] = level_changes(pitched.frame.depth);
   EXPECT_GT(h1, 3 * v1) << "yaw: horizontal " << h1 << ", vertical " << v1;
@@ -232,7 +233,9 @@ TEST(Composite, InMemoryImagesComposeAndCastShadowsRight) {
       in.alpha(x, y) = std::clamp(float(15.5 - std::hypot(x - 19.5, y - 19.5)), 0.f, 1.f);
   GenOptions o;
   o.frames = 3;
-  o.params = {{"depth", "1.25"}, {"relief", "0"}, {"colour_noise", "0"}, {"scale", "0.5"}};
+  // Noise and misregistration off: the shadow's width is then pure geometry.
+  o.params = {{"depth", "1.25"}, {"relief", "0"}, {"colour_noise", "0"}, {"scale", "0.5"},
+              {"noise", "0"}, {"misregistration", "0"}};
   auto g = make_composite(std::move(in), o);
   SynthFrame f;
   g->render(1, f, {true, true, false});
@@ -304,10 +307,27 @@ TEST(NmdLabels, RangeGrazingAndMaterial) {
   const auto far = render_one("wall", {{"distance", "4.9"}}, 64, 48);
   for (std::size_t i = 0; i < far.gt.nmd_label.size(); ++i)
     ASSERT_EQ(far.gt.nmd_label.data()[i], kNmdOutOfRange);
-  const auto graze = render_one("wall", {{"distance", "2"}, {"yaw", "85"}}, 64, 48);
-  int g = 0;
-  for (std::size_t i = 0; i < graze.gt.nmd_label.size(); ++i) g += graze.gt.nmd_label.data()[i] == kNmdGrazing;
-  EXPECT_GT(g, int(0.9 * graze.gt.nmd_label.size()));
+  // Turned by 70 degrees, the incidence angle crosses 80 degrees inside the image: pixels are
+  // labelled grazing exactly where the angle (computed here from the plane) exceeds 80.
+  const int W = 160, H = 120;
+  const auto graze = render_one("wall", {{"distance", "2"}, {"yaw", "70"}, {"noise", "0"},
+                                         {"misregistration", "0"}}, W, H);
+  const double fpx = 580.0 * W / 640, yaw = 70 * M_PI / 180;
+  int g = 0, wrong = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double z = graze.gt.depth(x, y);
+      if (z < 0.5 || z > 4.5) continue;
+      const double dx = (x - (W - 1) / 2.0) / fpx, dy = (y - (H - 1) / 2.0) / fpx;
+      const double c = std::fabs(std::sin(yaw) * dx - std::cos(yaw)) / std::sqrt(dx * dx + dy * dy + 1);
+      const double theta = std::acos(c) * 180 / M_PI;
+      if (std::fabs(theta - 80) < 0.3) continue;
+      const bool grazing = graze.gt.nmd_label(x, y) == kNmdGrazing;
+      g += grazing;
+      wrong += grazing != (theta > 80);
+    }
+  EXPECT_GT(g, 100);
+  EXPECT_EQ(wrong, 0);
   // The room's monitor is a no-depth material.
   const auto room = render_one("room", {}, 160, 120);
   int m = 0;
