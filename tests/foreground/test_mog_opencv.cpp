@@ -1,0 +1,76 @@
+// Stage 1 on colour against a peer implementation of the same paper: OpenCV bgsegm's
+// BackgroundSubtractorMOG with the same parameters, on a synthetic actor sequence.
+// Also the morphology against cv::erode / cv::dilate with the 5x5 diamond.
+#include <gtest/gtest.h>
+
+#include <opencv2/bgsegm.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstring>
+#include <iostream>
+
+#include "datasets/generator.h"
+#include "matting/background_model.h"
+#include "matting/trimap.h"
+
+using namespace t3d;
+
+TEST(MogAgreement, ColourMaskAgreesWithOpenCvOnAnActorSequence) {
+  synth::GenOptions g;
+  g.frames = 90;  // 30 background-only frames, then the actor walks in
+  g.params["background_frames"] = "30";
+  g.width = 320;  // half resolution keeps the test fast; the rules are per pixel
+  g.height = 240;
+  auto gen = synth::make_generator("actor-1", g);
+  matting::BackgroundModelOptions o;
+  o.history = 200;
+  matting::BackgroundModel ours(o);
+  auto mog = cv::bgsegm::createBackgroundSubtractorMOG(o.history, o.color.nmixtures,
+                                                       o.color.background_ratio,
+                                                       o.color.noise_sigma);
+  double agree = 0, total = 0, fg_ours = 0, fg_cv = 0;
+  Image<std::uint8_t> mask;
+  for (int i = 0; i < g.frames; ++i) {
+    synth::SynthFrame f;
+    gen->render(i, f, {false, false, false});
+    ours.process_color(f.frame.color, mask);
+    cv::Mat img(f.frame.color.height(), f.frame.color.width(), CV_8UC3,
+                const_cast<Rgb8*>(f.frame.color.data()));
+    cv::Mat ref;
+    mog->apply(img, ref, -1);  // learning rate 1 / min(n, history), as ours
+    for (int y = 0; y < ref.rows; ++y)
+      for (int x = 0; x < ref.cols; ++x) {
+        const bool a = mask(x, y) != 0, b = ref.at<std::uint8_t>(y, x) != 0;
+        agree += a == b;
+        fg_ours += a;
+        fg_cv += b;
+        total += 1;
+      }
+  }
+  std::cout << "agreement " << agree / total << " (ours fg " << fg_ours << ", OpenCV fg " << fg_cv
+            << " of " << total << " pixels)\n";
+  ASSERT_GT(fg_cv, 0.002 * total) << "the sequence must have foreground to compare";
+  EXPECT_GE(agree / total, 0.99) << "ours fg " << fg_ours << ", OpenCV fg " << fg_cv;
+}
+
+TEST(MorphologyPeer, DiamondErosionAndDilationMatchOpenCv) {
+  cv::Mat m(60, 80, CV_8U, cv::Scalar(0));
+  cv::RNG rng(4);
+  for (int i = 0; i < 25; ++i)
+    cv::circle(m, {rng.uniform(10, 70), rng.uniform(10, 50)}, rng.uniform(1, 9), 255, -1);
+  const cv::Mat diamond = (cv::Mat_<std::uint8_t>(5, 5) << 0, 0, 1, 0, 0, 0, 1, 1, 1, 0, 1, 1, 1,
+                           1, 1, 0, 1, 1, 1, 0, 0, 0, 1, 0, 0);
+  cv::Mat er, di;
+  cv::erode(m, er, diamond, {-1, -1}, 2, cv::BORDER_REPLICATE);
+  cv::dilate(m, di, diamond, {-1, -1}, 2, cv::BORDER_REPLICATE);
+  Image<std::uint8_t> mask(80, 60, Device::CPU), fused, trimap;
+  std::memcpy(mask.data(), m.data, mask.bytes());
+  matting::TrimapGenerator gen;
+  gen.process(mask, mask, fused, trimap);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) {
+      const int e = er.at<std::uint8_t>(y, x), d = di.at<std::uint8_t>(y, x);
+      const int expected = e && d ? 255 : (!e && !d ? 0 : 128);
+      ASSERT_EQ(trimap(x, y), expected) << x << "," << y;
+    }
+}
