@@ -1,0 +1,61 @@
+// tele3d eval masks: stages 1-3 of foreground extraction against ground truth (changedetection.net
+// measures of the colour, depth and fused masks; trimap quality; shadow detection; hole filling)
+// on one or more synthetic sequences; figures averaged over the videos.
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command_registry.h"
+#include "core/errors.h"
+#include "eval/masks_eval.h"
+#include "eval/report.h"
+#include "io/sequence_reader.h"
+#include "matting/trimap.h"
+#include "progress.h"
+
+namespace {
+using namespace t3d;
+
+struct EvalMasksArgs {
+  std::vector<std::string> in;
+  std::string fusion = "adaptive,intersection,union", json, backend = "cpu";
+  int frames = 0;
+  bool force = false;
+};
+
+void run_eval_masks(const EvalMasksArgs& a) {
+  eval::MasksEvalOptions o;
+  o.fusions.clear();
+  std::stringstream ss(a.fusion);
+  for (std::string f; std::getline(ss, f, ',');) o.fusions.push_back(matting::fusion_from_string(f));
+  o.foreground.device = device_from_string(a.backend);
+  if (a.frames < 0) throw UsageError("--frames must be >= 0");
+  o.max_frames = a.frames;
+  std::vector<nlohmann::json> videos;
+  for (const auto& path : a.in) {
+    auto reader = io::open_sequence(path);
+    const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
+    tools::Progress progress("eval masks " + path, n);
+    videos.push_back(eval::evaluate_masks(*reader, o, [&](int i) { progress.update(i); }));
+    progress.finish();
+  }
+  nlohmann::json result = eval::summarize_masks(videos);
+  result["options"] = {{"fusion", a.fusion}, {"backend", a.backend}, {"frames", a.frames}};
+  eval::write_result_json(a.json, result, a.force);
+  tools::info("eval masks: wrote " + a.json);
+}
+
+void setup_eval_masks(CLI::App& sub) {
+  auto a = std::make_shared<EvalMasksArgs>();
+  sub.add_option("--in", a->in, "sequence(s) with ground truth (repeat for several)")->required();
+  sub.add_option("--fusion", a->fusion, "comma-separated fusion modes (adaptive,intersection,union)");
+  sub.add_option("--json", a->json, "result file")->required();
+  sub.add_option("--backend", a->backend, "cpu | cuda");
+  sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
+  sub.add_flag("--force", a->force, "replace an existing result file");
+  sub.callback([a] { run_eval_masks(*a); });
+}
+
+T3D_REGISTER_SUBCOMMAND(eval, masks, "foreground masks, trimap, shadow detection and hole filling "
+                        "against ground truth", setup_eval_masks);
+}  // namespace
