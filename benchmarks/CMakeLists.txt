@@ -5,6 +5,7 @@
 find_package(benchmark REQUIRED)
 add_executable(tele3d_bench
   bench_geometry.cpp
+  bench_matting.cpp
 )
 target_include_directories(tele3d_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tele3d_bench PRIVATE tele3d_kernels benchmark::benchmark benchmark::benchmark_main)
@@ -19,3 +20,4 @@ if(_bench_lib)
   add_custom_command(TARGET tele3d_bench POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_bench_real} $<TARGET_FILE_DIR:tele3d_bench>/libbenchmark.so.1debian)
 endif()
+target_link_libraries(tele3d_bench PRIVATE tele3d_matting)  # matting

@@ -1,0 +1,71 @@
+// Closed-form (block solver) and temporal matting per 640x480 frame with an ellipse trimap band
+// ~8 px wide, device-resident inputs, on each device; plus the global (Eigen LDLT) closed form.
+#include <cmath>
+
+#include "bench_util.h"
+#include "core/image.h"
+#include "matting/closed_form.h"
+#include "matting/temporal_matting.h"
+
+namespace {
+using namespace t3d;
+
+struct Scene {
+  Image<Rgb8> color[3];
+  Image<std::uint8_t> trimap[3];
+};
+
+Scene make_scene() {
+  Scene s;
+  for (int t = 0; t < 3; ++t) {
+    s.color[t] = Image<Rgb8>(640, 480, Device::CPU);
+    s.trimap[t] = Image<std::uint8_t>(640, 480, Device::CPU);
+    for (int y = 0; y < 480; ++y)
+      for (int x = 0; x < 640; ++x) {
+        const double u = (x - 320.0 - t) / 150.0, v = (y - 240.0) / 190.0;
+        const double d = (std::sqrt(u * u + v * v) - 1.0) * 170.0;  // ~px from the ellipse
+        const double a = std::fmin(1.0, std::fmax(0.0, 0.5 - d / 3.0));
+        const int tex = ((x / 7 + y / 5) % 3) * 12 + (x * 13 + y * 7 + t * 5) % 9;
+        s.color[t](x, y) = {std::uint8_t(a * 200 + (1 - a) * 40 + tex), std::uint8_t(a * 150 + (1 - a) * 90),
+                            std::uint8_t(a * 60 + (1 - a) * 180 + tex / 2)};
+        s.trimap[t](x, y) = std::fabs(d) < 4 ? 128 : (d < 0 ? 255 : 0);
+      }
+  }
+  return s;
+}
+
+void closed_form_blocks(benchmark::State& state, Device d) {
+  const Scene h = make_scene();
+  const Image<Rgb8> c = h.color[1].to(d);
+  const Image<std::uint8_t> t = h.trimap[1].to(d);
+  ClosedFormOptions o;
+  o.solver = ClosedFormSolver::Blocks;
+  for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
+}
+
+void temporal(benchmark::State& state, Device d) {
+  const Scene h = make_scene();
+  Image<Rgb8> c[3];
+  Image<std::uint8_t> t[3];
+  for (int i = 0; i < 3; ++i) {
+    c[i] = h.color[i].to(d);
+    t[i] = h.trimap[i].to(d);
+  }
+  TemporalMatting tm;
+  for (auto _ : state) benchmark::DoNotOptimize(tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, d));
+}
+
+void closed_form_global(benchmark::State& state) {
+  const Scene h = make_scene();
+  for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(h.color[1], h.trimap[1]));
+}
+
+T3D_BENCH_REGISTER(matting)() {
+  bench::register_on_devices("matting/closed_form_blocks_640x480", closed_form_blocks);
+  bench::register_on_devices("matting/temporal_640x480", temporal);
+  benchmark::RegisterBenchmark("matting/closed_form_global_640x480/cpu", closed_form_global)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  return true;
+}();
+}  // namespace
