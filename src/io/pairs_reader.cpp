@@ -172,6 +172,8 @@ std::unique_ptr<SequenceReader> open_pairs(const std::string& path, const std::s
   if (format == "pairs" && o.depth_scale <= 0)
     notes.push_back("depth scale not given: assumed 1000 units per metre (millimetres)");
   if (o.intrinsics) info.intrinsics = *o.intrinsics;
+  if (format == "nyu")
+    notes.push_back("NYU raw frames: colour and depth come from two cameras and are not registered");
   return make_file_list_reader(std::move(info), std::move(L.files), d.encoding, std::move(notes));
 }
 

@@ -144,8 +144,8 @@ std::unique_ptr<SequenceReader> open_tum(const std::string& path, const ReaderOp
       throw InputError((fs::exists(f.color) ? f.depth : f.color).string(),
                        "frame " + std::to_string(n) + " is listed in " + source + " but the file is missing");
     }
-    notes.push_back(source + " lists " + std::to_string(files.size()) + " frames, only the first " +
-                    std::to_string(n) + " exist: reading those");
+    notes.push_back(source + (use_pairs ? " + depth.txt pair " : " lists ") + std::to_string(files.size()) +
+                    " frames, only the first " + std::to_string(n) + " have files: reading those");
     files.resize(n);
   }
 
