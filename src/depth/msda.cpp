@@ -20,13 +20,14 @@ std::vector<OptionSpec> MsdaOptions::specs() {
       {"sigma_d_ref_m", 1.0, 0, 20,
        "depth (m) at which sigma_d is in mm; sigma scales with the step (z/ref)^2; 0 = fixed"},
       {"sigma_e", 30, 1, 90, "direction sigma f_e (thesis 30) in degrees of angular deviation"},
-      {"direction", 2, 0, 2,
+      {"direction", 1, 0, 2,
        "f_e reading: 0 off (f_e=1), 1 cross min(|v.e1|,|v.e2|), 2 gradient |v.e2| (along e1)", true},
       {"multiscale", 1, 0, 1, "1 per-pixel optimal scale; 0 largest scale everywhere (ablation)", true},
       {"dog_sigma", 1.0, 0.5, 4, "derivative-of-Gaussian sigma (px) of the structure tensor gradients"},
       {"coherence_min", 0.3, 0, 1, "tensor coherence below which f_e = 1 (no dominant direction)"},
       {"taps", 9, 0, 51, "max samples per window axis (large windows strided); 0 = every pixel", true},
       {"min_window", 5, 1, 51, "filtering window side at least this (f_d keeps edges)", true},
+      {"slope", 1, 0, 1, "1: f_d and the average on D(q) - g.(q-p), g the window's plane gradient; 0: plain D(q)", true},
       {"focal_px", 580, 100, 5000, "IR focal length (px) of the quantization step model"},
       {"baseline_m", 0.075, 0.01, 1, "stereo baseline (m) of the quantization step model"},
       {"subpixel", 8, 1, 64, "disparity subpixel steps per pixel (Kinect v1: 8)"},
@@ -66,6 +67,7 @@ MsdaOptions MsdaOptions::from(const ParamMap& params) {
   o.coherence_min = float(v["coherence_min"]);
   o.taps = v.integer("taps");
   o.min_window = v.integer("min_window");
+  o.slope = v.integer("slope") != 0;
   o.focal_px = float(v["focal_px"]);
   o.baseline_m = float(v["baseline_m"]);
   o.subpixel = float(v["subpixel"]);
@@ -95,6 +97,10 @@ MsdaPipeline::MsdaPipeline(const MsdaOptions& options, Device device)
   }
   g_ = g.to(device);
   dg_ = dg.to(device);
+  const auto taps = make_tap_tables(opt_.taps, fp_.tap_begin, fp_.tap_count);
+  Image<kernels::Tap> t(int(taps.size()), 1, Device::CPU);
+  for (std::size_t i = 0; i < taps.size(); ++i) t.data()[i] = taps[i];
+  taps_ = t.to(device);
 }
 
 void MsdaPipeline::ensure(int w, int h) {
@@ -104,6 +110,7 @@ void MsdaPipeline::ensure(int w, int h) {
   scale_.resize(w, h, device_);
   labels_.resize(w, h, device_);
   center_.resize(w, h, device_);
+  grad_.resize(w, h, device_);
   e1_.resize(w, h, device_);
 }
 
@@ -122,8 +129,8 @@ void MsdaPipeline::multiscale(ImageView<const std::uint16_t> depth, float depth_
   p.multiscale = opt_.multiscale;
   p.model.inv_scale_fb8 =
       float(1.0 / (double(depth_scale) * opt_.subpixel * opt_.focal_px * opt_.baseline_m));
-  msda_multiscale(depth, moments_.view(), scale_.view(), labels_.view(), center_.view(), p,
-                  device_);
+  msda_multiscale(depth, moments_.view(), scale_.view(), labels_.view(), center_.view(),
+                  grad_.view(), p, device_);
 }
 
 void MsdaPipeline::direction(ImageView<const std::uint16_t> depth) {
@@ -133,17 +140,19 @@ void MsdaPipeline::direction(ImageView<const std::uint16_t> depth) {
 
 void MsdaPipeline::filter(ImageView<const std::uint16_t> depth, ImageView<std::uint16_t> out,
                           float depth_scale) {
-  kernels::MsdaFilterParams p{};
+  kernels::MsdaFilterParams p = fp_;
+  p.taps = taps_.data();
   p.sigma_d = float(double(opt_.sigma_d) * depth_scale / 1000.0);  // mm -> depth units
   const double ref_units = double(opt_.sigma_d_ref_m) * depth_scale;
   p.inv_ref2 = ref_units > 0 ? float(1.0 / (ref_units * ref_units)) : 0.f;
   p.inv_sin_sigma_e = float(1.0 / std::sin(double(opt_.sigma_e) * M_PI / 180.0));
   p.direction = opt_.direction;
-  p.taps = opt_.taps;
   p.min_window = opt_.min_window;
+  p.slope = opt_.slope;
+  p.max_side = std::max(opt_.scales.back(), opt_.min_window);
   p.gauss = gauss_.data();
-  msda_filter(depth, scale_.cview(), labels_.cview(), center_.cview(), e1_.cview(), out, p,
-              device_);
+  msda_filter(depth, scale_.cview(), labels_.cview(), center_.cview(), e1_.cview(),
+              grad_.cview(), out, p, device_);
 }
 
 void MsdaPipeline::run(ImageView<const std::uint16_t> depth, ImageView<std::uint16_t> out,

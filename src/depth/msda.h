@@ -22,12 +22,13 @@ struct MsdaOptions {
   float sigma_d = 9.f;       // thesis: 9; mm at depth sigma_d_ref_m, scaled with the step
   float sigma_d_ref_m = 1.f; // depth (m) where sigma_d holds in mm; 0 = fixed mm at all depths
   float sigma_e = 30.f;      // thesis: 30; degrees of angular deviation
-  int direction = kernels::kDirGradient;  // 0 off (f_e = 1), 1 cross (thesis' min), 2 gradient
+  int direction = kernels::kDirCross;  // 0 off (f_e = 1), 1 cross (thesis' min), 2 gradient
   bool multiscale = true;    // false: every pixel uses the largest scale (ablation)
   float dog_sigma = 1.f;     // derivative-of-Gaussian sigma (px) of the gradients
   float coherence_min = 0.3f;  // below: no predominant direction, f_e = 1
   int taps = 9;              // max samples per window axis (strided large windows); 0 = all
   int min_window = 5;        // filtering window side at least this (f_d guards edges)
+  bool slope = true;         // f_d and the average relative to the local plane of stage 1
   float focal_px = 580.f;    // Kinect v1 IR focal length (step model)
   float baseline_m = 0.075f; // Kinect v1 baseline (step model)
   float subpixel = 8.f;      // disparity quantized to 1/subpixel px
@@ -54,6 +55,7 @@ class MsdaPipeline {
   const Image<std::uint8_t>& labels() const { return labels_; }
   const Image<float>& center() const { return center_; }
   const Image<Vec2f>& e1() const { return e1_; }
+  const Image<Vec2f>& gradient() const { return grad_; }
   const MsdaOptions& options() const { return opt_; }
   Device device() const { return device_; }
 
@@ -63,10 +65,13 @@ class MsdaPipeline {
   Device device_;
   int gr_ = 2;
   Image<float> gauss_, g_, dg_;
+  Image<kernels::Tap> taps_;
+  kernels::MsdaFilterParams fp_{};
   Image<kernels::Moments> moments_;
   Image<kernels::Tensor3> tensor_, tensor_ii_;
   Image<std::uint8_t> scale_, labels_;
   Image<float> center_;
+  Image<Vec2f> grad_;
   Image<Vec2f> e1_;
 };
 

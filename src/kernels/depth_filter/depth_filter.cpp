@@ -28,6 +28,53 @@ void make_gauss_table(float* table) {
   }
 }
 
+std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* count) {
+  std::vector<kernels::Tap> taps;
+  for (int s = 0; s <= kernels::kMaxSide + 1; ++s) begin[s] = count[s] = 0;
+  auto push = [&](int dx, int dy) {
+    const double len = std::sqrt(double(dx) * dx + double(dy) * dy);
+    taps.push_back({dx, dy, len > 0 ? float(dx / len) : 0.f, len > 0 ? float(dy / len) : 0.f});
+  };
+  for (int side = 1; side <= kernels::kMaxSide; side += 2) {
+    const int r = side / 2;
+    begin[side] = int(taps.size());
+    if (taps_per_axis <= 0 || side <= taps_per_axis) {
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) push(dx, dy);
+    } else {
+      const int k = (side + taps_per_axis - 1) / taps_per_axis;
+      const int n = r / k;
+      // A fixed hash of (side, cell) -> jitter in [-(k-1)/2, (k-1)/2]; the cell (-i,-j) takes the
+      // negated jitter of (i,j), so the pattern is point-symmetric around the centre.
+      auto jitter = [&](int i, int j, int axis) {
+        unsigned h = unsigned(side) * 73856093u ^ unsigned(i + 64) * 19349663u ^
+                     unsigned(j + 64) * 83492791u ^ unsigned(axis) * 2654435761u;
+        h ^= h >> 13;
+        h *= 0x5bd1e995u;
+        h ^= h >> 15;
+        return int(h % unsigned(k)) - (k - 1) / 2;
+      };
+      for (int j = -n; j <= n; ++j)
+        for (int i = -n; i <= n; ++i) {
+          if (i == 0 && j == 0) {
+            push(0, 0);
+            continue;
+          }
+          // canonical half: (j > 0) or (j == 0 and i > 0); the other half mirrors it
+          const bool canon = j > 0 || (j == 0 && i > 0);
+          const int ci = canon ? i : -i, cj = canon ? j : -j;
+          int ox = ci * k + jitter(ci, cj, 0), oy = cj * k + jitter(ci, cj, 1);
+          ox = ox > r ? r : (ox < -r ? -r : ox);
+          oy = oy > r ? r : (oy < -r ? -r : oy);
+          if (canon) push(ox, oy);
+          else push(-ox, -oy);
+        }
+    }
+    count[side] = int(taps.size()) - begin[side];
+  }
+  return taps;
+}
+
 void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t> dst, int R,
                      const float* space_w, const float* color_w, int color_n, Device device) {
   same_size(src, dst, "bilateral_kinfu");
@@ -37,15 +84,16 @@ void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t
 
 void msda_multiscale(ImageView<const std::uint16_t> depth, ImageView<kernels::Moments> integral,
                      ImageView<std::uint8_t> scale, ImageView<std::uint8_t> label,
-                     ImageView<float> center, const kernels::MsdaScaleParams& params,
-                     Device device) {
+                     ImageView<float> center, ImageView<Vec2f> grad,
+                     const kernels::MsdaScaleParams& params, Device device) {
   same_size(depth, scale, "msda_multiscale");
   same_size(depth, label, "msda_multiscale");
   same_size(depth, center, "msda_multiscale");
+  same_size(depth, grad, "msda_multiscale");
   integral_size(depth, integral, "msda_multiscale");
   if (params.count < 1 || params.count > kernels::kMaxScales)
     throw std::invalid_argument("msda_multiscale: bad number of scales");
-  T3D_DISPATCH(device, msda_multiscale, depth, integral, scale, label, center, params);
+  T3D_DISPATCH(device, msda_multiscale, depth, integral, scale, label, center, grad, params);
 }
 
 void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
@@ -62,14 +110,16 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
 
 void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
                  ImageView<const std::uint8_t> label, ImageView<const float> center,
-                 ImageView<const Vec2f> e1, ImageView<std::uint16_t> out,
-                 const kernels::MsdaFilterParams& params, Device device) {
+                 ImageView<const Vec2f> e1, ImageView<const Vec2f> grad,
+                 ImageView<std::uint16_t> out, const kernels::MsdaFilterParams& params,
+                 Device device) {
   same_size(depth, scale, "msda_filter");
   same_size(depth, label, "msda_filter");
   same_size(depth, center, "msda_filter");
   same_size(depth, e1, "msda_filter");
+  same_size(depth, grad, "msda_filter");
   same_size(depth, out, "msda_filter");
-  T3D_DISPATCH(device, msda_filter, depth, scale, label, center, e1, out, params);
+  T3D_DISPATCH(device, msda_filter, depth, scale, label, center, e1, grad, out, params);
 }
 
 }  // namespace t3d

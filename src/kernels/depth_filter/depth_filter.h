@@ -2,6 +2,7 @@
 // Depth-filter kernels (msda's three stages, the KinectFusion bilateral) on either backend; the
 // device is where all views' memory lives (tables included). Per-pixel math: depth_filter_impl.h.
 #include <cstdint>
+#include <vector>
 
 #include "core/device.h"
 #include "core/image.h"
@@ -18,8 +19,8 @@ void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t
 // labels and range centres.
 void msda_multiscale(ImageView<const std::uint16_t> depth, ImageView<kernels::Moments> integral,
                      ImageView<std::uint8_t> scale, ImageView<std::uint8_t> label,
-                     ImageView<float> center, const kernels::MsdaScaleParams& params,
-                     Device device);
+                     ImageView<float> center, ImageView<Vec2f> grad,
+                     const kernels::MsdaScaleParams& params, Device device);
 // msda stage 2: DoG gradients -> per-pixel tensor (`tensor`, w x h) -> integral ((w+1) x (h+1))
 // -> eigenvector map over each pixel's optimal window.
 void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
@@ -29,37 +30,42 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
 // msda stage 3: filtering and hole filling.
 void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
                  ImageView<const std::uint8_t> label, ImageView<const float> center,
-                 ImageView<const Vec2f> e1, ImageView<std::uint16_t> out,
-                 const kernels::MsdaFilterParams& params, Device device);
+                 ImageView<const Vec2f> e1, ImageView<const Vec2f> grad,
+                 ImageView<std::uint16_t> out, const kernels::MsdaFilterParams& params,
+                 Device device);
 
 // Host-side tables shared by both backends.
 void make_gauss_table(float* table);  // kernels::kGaussSize entries of exp(-t^2/2)
+// Tap tables for every odd window side 1..kMaxSide: dense up to `taps_per_axis` samples per axis
+// (0 = always dense), else one tap per k x k cell (k = ceil(side / taps_per_axis)) at a fixed
+// pseudo-random, point-symmetric position inside the cell. Fills begin/count (indexed by side).
+std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* count);
 
 namespace cpu {
 void bilateral_kinfu(ImageView<const std::uint16_t>, ImageView<std::uint16_t>, int, const float*,
                      const float*, int);
 void msda_multiscale(ImageView<const std::uint16_t>, ImageView<kernels::Moments>,
                      ImageView<std::uint8_t>, ImageView<std::uint8_t>, ImageView<float>,
-                     const kernels::MsdaScaleParams&);
+                     ImageView<Vec2f>, const kernels::MsdaScaleParams&);
 void msda_direction(ImageView<const std::uint16_t>, ImageView<const std::uint8_t>,
                     ImageView<kernels::Tensor3>, ImageView<kernels::Tensor3>, ImageView<Vec2f>, int,
                     const float*, const float*, float);
 void msda_filter(ImageView<const std::uint16_t>, ImageView<const std::uint8_t>,
                  ImageView<const std::uint8_t>, ImageView<const float>, ImageView<const Vec2f>,
-                 ImageView<std::uint16_t>, const kernels::MsdaFilterParams&);
+                 ImageView<const Vec2f>, ImageView<std::uint16_t>, const kernels::MsdaFilterParams&);
 }  // namespace cpu
 namespace cuda {
 void bilateral_kinfu(ImageView<const std::uint16_t>, ImageView<std::uint16_t>, int, const float*,
                      const float*, int);
 void msda_multiscale(ImageView<const std::uint16_t>, ImageView<kernels::Moments>,
                      ImageView<std::uint8_t>, ImageView<std::uint8_t>, ImageView<float>,
-                     const kernels::MsdaScaleParams&);
+                     ImageView<Vec2f>, const kernels::MsdaScaleParams&);
 void msda_direction(ImageView<const std::uint16_t>, ImageView<const std::uint8_t>,
                     ImageView<kernels::Tensor3>, ImageView<kernels::Tensor3>, ImageView<Vec2f>, int,
                     const float*, const float*, float);
 void msda_filter(ImageView<const std::uint16_t>, ImageView<const std::uint8_t>,
                  ImageView<const std::uint8_t>, ImageView<const float>, ImageView<const Vec2f>,
-                 ImageView<std::uint16_t>, const kernels::MsdaFilterParams&);
+                 ImageView<const Vec2f>, ImageView<std::uint16_t>, const kernels::MsdaFilterParams&);
 }  // namespace cuda
 
 }  // namespace t3d

@@ -40,11 +40,12 @@ void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t
 
 void msda_multiscale(ImageView<const std::uint16_t> depth, ImageView<kernels::Moments> ii,
                      ImageView<std::uint8_t> scale, ImageView<std::uint8_t> label,
-                     ImageView<float> center, const kernels::MsdaScaleParams& params) {
+                     ImageView<float> center, ImageView<Vec2f> grad,
+                     const kernels::MsdaScaleParams& params) {
   integral(depth.width, depth.height, ii,
            [&](int x, int y) { return kernels::pixel_moments(depth(x, y), x, y); });
   parallel_for_2d_cpu(depth.width, depth.height,
-                      kernels::MultiScale{depth, ii, scale, label, center, params});
+                      kernels::MultiScale{depth, ii, scale, label, center, grad, params});
 }
 
 void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
@@ -58,10 +59,10 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
 
 void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
                  ImageView<const std::uint8_t> label, ImageView<const float> center,
-                 ImageView<const Vec2f> e1, ImageView<std::uint16_t> out,
-                 const kernels::MsdaFilterParams& params) {
+                 ImageView<const Vec2f> e1, ImageView<const Vec2f> grad,
+                 ImageView<std::uint16_t> out, const kernels::MsdaFilterParams& params) {
   parallel_for_2d_cpu(depth.width, depth.height,
-                      kernels::MsdaFilter{depth, scale, label, center, e1, out, params});
+                      kernels::MsdaFilter{depth, scale, label, center, e1, grad, out, params});
 }
 
 }  // namespace cpu

@@ -195,12 +195,13 @@ struct MultiScale {
   ImageView<std::uint8_t> scale;      // window side (0 = hole)
   ImageView<std::uint8_t> label;      // depth::MsdaLabel values
   ImageView<float> center;            // range-kernel centre: D(p), or mu for noise / filled
+  ImageView<Vec2f> grad;              // plane gradient at the chosen scale (0 where none)
   MsdaScaleParams P;
   T3D_HD void operator()(int x, int y) const {
     const std::uint16_t d = depth(x, y);
     const bool valid = d != 0;
     int best = -1;
-    double best_mu = 0.0;
+    double best_mu = 0.0, best_gx = 0.0, best_gy = 0.0;
     bool conform = false;
     double small_mu = 0.0;
     bool have_small = false;
@@ -221,6 +222,8 @@ struct MultiScale {
       if (cov_ok && best < 0) {
         best = i;
         best_mu = f.mu;
+        best_gx = f.gx;
+        best_gy = f.gy;
       }
       if (valid) {
         const double dev = double(d) - f.mu;
@@ -253,6 +256,7 @@ struct MultiScale {
     label(x, y) = lab;
     scale(x, y) = s;
     center(x, y) = c;
+    grad(x, y) = best >= 0 ? Vec2f{float(best_gx), float(best_gy)} : Vec2f{0.f, 0.f};
   }
 };
 
@@ -330,28 +334,38 @@ struct Eigen2 {
 
 enum DirectionMode : int { kDirOff = 0, kDirCross = 1, kDirGradient = 2 };
 
+// One sample of a filtering window: offset and its unit direction (0 for the centre).
+struct Tap {
+  int dx, dy;
+  float ux, uy;
+};
+constexpr int kMaxSide = 51;
+
 struct MsdaFilterParams {
   float sigma_d;        // range sigma at the reference depth (depth units)
   float inv_ref2;       // 1 / z_ref^2 (depth units) for sigma scaling with the step; 0 = fixed
   float inv_sin_sigma_e;  // 1 / sin(sigma_e)
   int direction;        // DirectionMode
-  int taps;             // max samples per window axis (0 = every pixel)
-  int min_window;       // filtering window side is at least this (edges guarded by f_d)
+  int min_window;       // filtering window side at least this (edges guarded by f_d)
+  int max_side;         // largest window side in use (max of the scales and min_window)
+  bool slope;           // f_d and the average relative to the window's plane (see MsdaFilter)
   const float* gauss;   // exp(-t^2/2) table
+  const Tap* taps;      // tap tables of every odd side (host-built, see make_tap_tables)
+  int tap_begin[kMaxSide + 2];  // taps of side s: [tap_begin[s], tap_begin[s] + tap_count[s])
+  int tap_count[kMaxSide + 2];
 };
-
-// Sample stride for a window of radius r with at most `taps` samples per axis (symmetric
-// offsets j*k, |j*k| <= r, so a plane stays unbiased).
-T3D_HD inline int tap_stride(int r, int taps) {
-  if (taps <= 1 || 2 * r + 1 <= taps) return 1;
-  return (2 * r + taps - 2) / (taps - 1);
-}
 
 // Stage 3, filtering (thesis 3.4.3): D'(p) = sum_q D(q) f_d f_e / W over Omega(p) from S.
 // f_d = exp(-((D(q) - c)/sigma)^2 / 2), c = D(p) (mu for noise and holes), sigma = sigma_d scaled
+// (with `slope`, D(q) is first moved onto p along the plane fitted in stage 1, D(q) - g.(q-p),
+// both in f_d and in the average: on a slanted surface the range kernel then compares residuals
+// instead of preferring neighbours that share p's noise, which otherwise keeps the noise);
 // with the quantization step (z/z_ref)^2. f_e = exp(-(m / sin(sigma_e))^2 / 2) where m is the
 // sine of the angle between v and the nearest eigen axis (cross: min(|v.e1|, |v.e2|)) or
 // between v and the e1 axis (gradient: |v.e2|). Holes and noise pixels exclude themselves.
+// Windows larger than the tap budget are sampled by a point-symmetric stratified jittered
+// pattern (one tap per k x k cell; make_tap_tables): symmetric, so planes stay unbiased, and
+// jittered, so quantization stripes of any period and direction do not alias.
 // Border policy: taps outside the image are skipped.
 struct MsdaFilter {
   ImageView<const std::uint16_t> depth;
@@ -359,49 +373,49 @@ struct MsdaFilter {
   ImageView<const std::uint8_t> label;
   ImageView<const float> center;
   ImageView<const Vec2f> e1;
+  ImageView<const Vec2f> grad;
   ImageView<std::uint16_t> out;
   MsdaFilterParams P;
   template <class Src>
   T3D_HD static std::uint16_t pixel(const Src& s, int x, int y, int width, int height, int side,
-                                    int lab, float c, Vec2f e, const MsdaFilterParams& P) {
+                                    int lab, float c, Vec2f e, Vec2f g,
+                                    const MsdaFilterParams& P) {
     if (lab == 0 || side == 0) return 0;
-    const int r = (side > P.min_window ? side : P.min_window) / 2;
-    const int k = tap_stride(r, P.taps);
-    const int rr = (r / k) * k;
+    const int eff = side > P.min_window ? side : P.min_window;
     float sigma = P.sigma_d;
     if (P.inv_ref2 > 0.f) sigma = P.sigma_d * (c * c * P.inv_ref2);
     const float inv_sigma = 1.f / sigma;
     const bool self = lab >= 2 && lab <= 3;
     const bool dir = P.direction != kDirOff && (e.x != 0.f || e.y != 0.f);
     float sum = 0.f, wsum = 0.f;
-    for (int dy = -rr; dy <= rr; dy += k) {
-      const int qy = y + dy;
-      if (qy < 0 || qy >= height) continue;
-      for (int dx = -rr; dx <= rr; dx += k) {
-        const int qx = x + dx;
-        if (qx < 0 || qx >= width) continue;
-        if (dx == 0 && dy == 0 && !self) continue;
-        const std::uint16_t dq = s(qx, qy);
-        if (dq == 0) continue;
-        float w = gauss_lookup(P.gauss, fabs_f(float(dq) - c) * inv_sigma);
-        if (dir && (dx != 0 || dy != 0)) {
-          const float fx = float(dx), fy = float(dy);
-          const float inv_len = 1.f / sqrt_f(fx * fx + fy * fy);
-          const float c1 = fabs_f(fx * e.x + fy * e.y) * inv_len;   // |v.e1|
-          const float c2 = fabs_f(fy * e.x - fx * e.y) * inv_len;   // |v.e2|, e2 = (-e1y, e1x)
-          const float m = P.direction == kDirCross ? (c1 < c2 ? c1 : c2) : c2;
-          w *= gauss_lookup(P.gauss, m * P.inv_sin_sigma_e);
-        }
-        sum += float(dq) * w;
-        wsum += w;
+    const Tap* t = P.taps + P.tap_begin[eff];
+    const int nt = P.tap_count[eff];
+    for (int i = 0; i < nt; ++i) {
+      const Tap tp = t[i];
+      const int qx = x + tp.dx, qy = y + tp.dy;
+      if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
+      const bool centre = tp.dx == 0 && tp.dy == 0;
+      if (centre && !self) continue;
+      const std::uint16_t dq = s(qx, qy);
+      if (dq == 0) continue;
+      const float ramp = P.slope ? g.x * float(tp.dx) + g.y * float(tp.dy) : 0.f;
+      const float val = float(dq) - ramp;  // D(q) moved onto p along the local plane
+      float w = gauss_lookup(P.gauss, fabs_f(val - c) * inv_sigma);
+      if (dir && !centre) {
+        const float c1 = fabs_f(tp.ux * e.x + tp.uy * e.y);  // |v.e1|
+        const float c2 = fabs_f(tp.uy * e.x - tp.ux * e.y);  // |v.e2|, e2 = (-e1y, e1x)
+        const float m = P.direction == kDirCross ? (c1 < c2 ? c1 : c2) : c2;
+        w *= gauss_lookup(P.gauss, m * P.inv_sin_sigma_e);
       }
+      sum += val * w;
+      wsum += w;
     }
     if (!(wsum > 0.f)) return lab == 1 ? to_u16(c) : std::uint16_t(0);
     return to_u16(sum / wsum);
   }
   T3D_HD void operator()(int x, int y) const {
     out(x, y) = pixel(depth, x, y, depth.width, depth.height, scale(x, y), label(x, y),
-                      center(x, y), e1(x, y), P);
+                      center(x, y), e1(x, y), grad(x, y), P);
   }
 };
 
