@@ -5,6 +5,7 @@
 find_package(benchmark REQUIRED)
 add_executable(tele3d_bench
   bench_geometry.cpp
+  bench_synth.cpp
   bench_matting.cpp
 )
 target_include_directories(tele3d_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,3 +22,4 @@ if(_bench_lib)
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_bench_real} $<TARGET_FILE_DIR:tele3d_bench>/libbenchmark.so.1debian)
 endif()
 target_link_libraries(tele3d_bench PRIVATE tele3d_matting)  # matting
+target_link_libraries(tele3d_bench PRIVATE tele3d_datasets)  # synth

@@ -52,35 +52,48 @@ Vec3f albedo(const Material& m, const Primitive& p, const Vec3f& x) {
 
 struct Ctx {
   const SceneFrame& sc;
-  const std::vector<std::uint16_t>& casters;
+  const std::vector<std::uint16_t>& casters;   // every caster
+  const std::vector<std::uint16_t>& dcasters;  // dynamic casters
+  const Primitive& dyn_bound;                  // their bounding sphere (br < 0: none)
 };
 
-bool lit(const Ctx& c, const Vec3f& x) {
-  const Vec3f d = c.sc.light - x;
+bool lit_by(const SceneFrame& sc, const std::vector<std::uint16_t>& casters, const Vec3f& x) {
+  const Vec3f d = sc.light - x;
   const float dd = dot(d, d);
   const float tmin = 2e-3f / std::sqrt(dd);
-  for (std::uint16_t i : c.casters) {
-    const Primitive& p = c.sc.prims[i];
+  for (std::uint16_t i : casters) {
+    const Primitive& p = sc.prims[i];
     if (!may_hit(p, x, d, dd, 1.f)) continue;
     if (intersect(p, x, d, tmin, 1.f) > 0) return false;
   }
   return true;
 }
 
-// Colour (0..255) of primitive `pi` hit by ray d at depth t.
+inline Vec3f clamp255(Vec3f c) {
+  return {std::min(c.x, 255.f), std::min(c.y, 255.f), std::min(c.z, 255.f)};
+}
+
+// Diffuse term (n . l, light shadows by `casters`) at x with normal n (facing the ray).
+float diffuse_at(const SceneFrame& sc, const std::vector<std::uint16_t>& casters, const Vec3f& x,
+                 const Vec3f& n) {
+  const Vec3f l = sc.light - x;
+  const float diffuse = dot(n, l) / norm(l);
+  if (diffuse <= 0 || !lit_by(sc, casters, x)) return 0.f;
+  return diffuse;
+}
+
+Vec3f shade_terms(const SceneFrame& sc, const Vec3f& albedo, float diffuse) {
+  return clamp255(albedo * ((sc.ambient + sc.light_intensity * diffuse) * sc.gain * 255.f));
+}
+
+// Colour (0..255) of primitive `pi` hit by ray d at depth t, all casters.
 Vec3f shade(const Ctx& c, int pi, const Vec3f& d, float t, float* cos_inc = nullptr) {
   const Primitive& p = c.sc.prims[pi];
   const Vec3f x = d * t;
   Vec3f n = normal_at(p, x);
   if (dot(n, d) > 0) n = -n;  // two-sided rectangles; rays leaving a box
   if (cos_inc) *cos_inc = -dot(n, d) / norm(d);
-  const Vec3f l = c.sc.light - x;
-  const float ll = norm(l);
-  float diffuse = dot(n, l) / ll;
-  if (diffuse > 0 && !lit(c, x)) diffuse = 0;
-  if (diffuse < 0) diffuse = 0;
-  const float shading = (c.sc.ambient + c.sc.light_intensity * diffuse) * c.sc.gain * 255.f;
-  return albedo(c.sc.materials[p.material], p, x) * shading;
+  return shade_terms(c.sc, albedo(c.sc.materials[p.material], p, x), diffuse_at(c.sc, c.casters, x, n));
 }
 
 // Distance from (px, py) to the segment a-b in the image, pixels.
@@ -103,11 +116,31 @@ void Renderer::build_tiles(const SceneFrame& sc, const RenderSettings& s) {
   rows_.resize(tiles_y_);
   for (auto& r : rows_) r.clear();
   casters_.clear();
+  dtiles_.resize(tiles_.size());
+  for (auto& t : dtiles_) t.clear();
+  drows_.resize(tiles_y_);
+  for (auto& r : drows_) r.clear();
+  dcasters_.clear();
+  const int first_dynamic = sc.static_key ? sc.static_count : 0;
   hair2d_.assign(sc.prims.size(), Hair2D{0, 0, 0, 0, -1});
+  // Bounding sphere of the dynamic casters (one test before testing each of them).
+  Vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+  for (std::size_t i = first_dynamic; i < sc.prims.size(); ++i) {
+    const Primitive& p = sc.prims[i];
+    if (!p.casts_shadow || p.hair) continue;
+    lo = {std::min(lo.x, p.bc.x - p.br), std::min(lo.y, p.bc.y - p.br), std::min(lo.z, p.bc.z - p.br)};
+    hi = {std::max(hi.x, p.bc.x + p.br), std::max(hi.y, p.bc.y + p.br), std::max(hi.z, p.bc.z + p.br)};
+  }
+  dyn_bound_.bc = (lo + hi) * 0.5f;
+  dyn_bound_.br = lo.x <= hi.x ? 0.5f * norm(hi - lo) * 1.001f : -1.f;
   const Intrinsics& K = s.K;
   for (std::size_t i = 0; i < sc.prims.size(); ++i) {
     const Primitive& p = sc.prims[i];
-    if (p.casts_shadow && !p.hair) casters_.push_back(std::uint16_t(i));
+    const bool dynamic = int(i) >= first_dynamic;
+    if (p.casts_shadow && !p.hair) {
+      casters_.push_back(std::uint16_t(i));
+      if (dynamic) dcasters_.push_back(std::uint16_t(i));
+    }
     if (p.bc.z + p.br <= kNear) continue;  // entirely behind the camera
     // Image bounding box of the bounding sphere: x/z over the box [X-R, X+R] x [Z-R, Z+R]
     // is extreme at its corners (z > 0), which bounds the sphere's projection.
@@ -133,13 +166,66 @@ void Renderer::build_tiles(const SceneFrame& sc, const RenderSettings& s) {
     const int ty0 = std::max(0, int(std::floor((v0 - 1) / kTile)));
     const int ty1 = std::min(tiles_y_ - 1, int(std::floor((v1 + 1) / kTile)));
     if (ty0 > ty1) continue;
-    if (!p.hair)
-      for (int ty = ty0; ty <= ty1; ++ty) rows_[ty].push_back(std::uint16_t(i));
+    if (!p.hair && p.casts_shadow)
+      for (int ty = ty0; ty <= ty1; ++ty) {
+        rows_[ty].push_back(std::uint16_t(i));
+        if (dynamic) drows_[ty].push_back(std::uint16_t(i));
+      }
     const int tx0 = std::max(0, int(std::floor((u0 - 1) / kTile)));
     const int tx1 = std::min(tiles_x_ - 1, int(std::floor((u1 + 1) / kTile)));
     for (int ty = ty0; ty <= ty1; ++ty)
-      for (int tx = tx0; tx <= tx1; ++tx) tiles_[std::size_t(ty) * tiles_x_ + tx].push_back(std::uint16_t(i));
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        tiles_[std::size_t(ty) * tiles_x_ + tx].push_back(std::uint16_t(i));
+        if (dynamic) dtiles_[std::size_t(ty) * tiles_x_ + tx].push_back(std::uint16_t(i));
+      }
   }
+}
+
+void Renderer::build_cache(const SceneFrame& sc, const RenderSettings& s) {
+  const int W = s.width, H = s.height;
+  const Intrinsics K = s.K;
+  cache_.resize(std::size_t(W) * H);
+  std::vector<std::uint16_t> static_casters;
+  for (std::uint16_t i : casters_)
+    if (i < sc.static_count) static_casters.push_back(i);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int y = 0; y < H; ++y) {
+    const auto* trow = &tiles_[std::size_t(y / kTile) * tiles_x_];
+    for (int x = 0; x < W; ++x) {
+      StaticPixel& c = cache_[std::size_t(y) * W + x];
+      const Vec3f d{(x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.f};
+      float best = kFar;
+      int bi = -1;
+      for (std::uint16_t pi : trow[x / kTile]) {
+        if (pi >= sc.static_count) continue;
+        const float t = intersect(sc.prims[pi], Vec3f{0, 0, 0}, d, kNear, best);
+        if (t > 0) best = t, bi = pi;
+      }
+      c = {0, 0, 0, {0, 0, 0}, std::int16_t(bi), 0};
+      if (bi < 0) continue;
+      const Primitive& p = sc.prims[bi];
+      const Vec3f X = d * best;
+      Vec3f n = normal_at(p, X);
+      if (dot(n, d) > 0) n = -n;
+      c.t = best;
+      c.cos_inc = -dot(n, d) / norm(d);
+      c.albedo = albedo(sc.materials[p.material], p, X);
+      c.diffuse = diffuse_at(sc, static_casters, X, n);
+      const Vec3f dp = Vec3f{-s.baseline, 0, 0} - X;
+      const float dd = dot(dp, dp), tmin = 1e-3f / std::sqrt(dd);
+      for (std::uint16_t pi : rows_[y / kTile]) {
+        if (pi >= sc.static_count) continue;
+        const Primitive& q = sc.prims[pi];
+        if (may_hit(q, X, dp, dd, 1.f) && intersect(q, X, dp, tmin, 1.f) > 0) {
+          c.projector_blocked = 1;
+          break;
+        }
+      }
+    }
+  }
+  cache_key_ = sc.static_key;
+  cache_w_ = W;
+  cache_h_ = H;
 }
 
 void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayers& out) {
@@ -155,24 +241,39 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
   out.foreground.resize(W, H, cpu);
   out.background.resize(W, H, cpu);
   build_tiles(sc, s);
+  const bool cached = sc.static_key != 0;
+  if (cached && (cache_key_ != sc.static_key || cache_w_ != W || cache_h_ != H)) build_cache(sc, s);
+  const int nstatic = cached ? sc.static_count : 0;
   const Intrinsics K = s.K;
-  const Ctx ctx{sc, casters_};
+  const Ctx ctx{sc, casters_, dcasters_, dyn_bound_};
   std::vector<std::int16_t>& hit = hit_;  // primitive index of the centre hit
   std::vector<std::uint8_t>& near_hair = near_hair_;
   std::vector<std::uint8_t>& fgmask = fg_;
   hit.resize(std::size_t(W) * H);
   near_hair.resize(hit.size());
   fgmask.resize(hit.size());
+  // Light visibility of a static point through the dynamic casters only.
+  auto dyn_lit = [&](const Vec3f& X) {
+    if (dyn_bound_.br < 0) return true;
+    const Vec3f d = sc.light - X;
+    if (!may_hit(dyn_bound_, X, d, dot(d, d), 1.f)) return true;
+    return lit_by(sc, dcasters_, X);
+  };
+  auto shade_static = [&](const StaticPixel& c, const Vec3f& dc) {
+    const float diffuse = c.diffuse > 0 && dyn_lit(dc * c.t) ? c.diffuse : 0.f;
+    return shade_terms(sc, c.albedo, diffuse);
+  };
 
-  // Pass 1: centre rays.
+  // Pass 1: centre rays (dynamic primitives against the cached static hit).
 #pragma omp parallel for schedule(dynamic, 4)
   for (int y = 0; y < H; ++y) {
-    const auto* trow = &tiles_[std::size_t(y / kTile) * tiles_x_];
+    const auto* trow = &(cached ? dtiles_ : tiles_)[std::size_t(y / kTile) * tiles_x_];
     for (int x = 0; x < W; ++x) {
       const std::size_t i = std::size_t(y) * W + x;
       const Vec3f d{(x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.f};
       float best = kFar;
       int bi = -1;
+      if (cached && cache_[i].prim >= 0) best = cache_[i].t, bi = cache_[i].prim;
       bool hair_here = false;
       for (std::uint16_t pi : trow[x / kTile]) {
         const Primitive& p = sc.prims[pi];
@@ -211,9 +312,11 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
   for (int y = 0; y < H; ++y) {
     const auto* trow = &tiles_[std::size_t(y / kTile) * tiles_x_];
     const auto& casters_row = rows_[y / kTile];
+    const auto& dcasters_row = drows_[y / kTile];
     for (int x = 0; x < W; ++x) {
       const std::size_t i = std::size_t(y) * W + x;
       const bool fg = fgmask[i];
+      const bool is_static = hit[i] >= 0 && hit[i] < nstatic;
       bool ss = near_hair[i];
       for (int dy = -1; dy <= 1 && !ss; ++dy)
         for (int dx = -1; dx <= 1 && !ss; ++dx) {
@@ -227,19 +330,28 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
       float alpha = 0, cos_inc = 0;
       const auto& list = trow[x / kTile];
       if (!ss) {
-        if (hit[i] >= 0) I = shade(ctx, hit[i], dc, out.depth(x, y), &cos_inc);
+        if (is_static) {
+          I = shade_static(cache_[i], dc);
+          cos_inc = cache_[i].cos_inc;
+        } else if (hit[i] >= 0) {
+          I = shade(ctx, hit[i], dc, out.depth(x, y), &cos_inc);
+        }
         if (fg) {
           alpha = 1;
           F = I;
           if (s.background_layer) {
-            float best = kFar;
-            int bi = -1;
-            for (std::uint16_t pi : list) {
-              if (sc.prims[pi].foreground) continue;
-              const float t = intersect(sc.prims[pi], Vec3f{0, 0, 0}, dc, kNear, best);
-              if (t > 0) best = t, bi = pi;
+            if (cached) {
+              if (cache_[i].prim >= 0) B = shade_static(cache_[i], dc);
+            } else {
+              float best = kFar;
+              int bi = -1;
+              for (std::uint16_t pi : list) {
+                if (sc.prims[pi].foreground) continue;
+                const float t = intersect(sc.prims[pi], Vec3f{0, 0, 0}, dc, kNear, best);
+                if (t > 0) best = t, bi = pi;
+              }
+              if (bi >= 0) B = shade(ctx, bi, dc, best);
             }
-            if (bi >= 0) B = shade(ctx, bi, dc, best);
           }
         } else {
           B = I;
@@ -257,6 +369,10 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
           pf[k] = pb[k] = -1;
           for (std::uint16_t pi : list) {
             const Primitive& p = sc.prims[pi];
+            if (p.hair) {  // cheap image-space rejection of far strands
+              const Hair2D& h = hair2d_[pi];
+              if (h.w < 0 || seg_dist(sx, sy, h.ax, h.ay, h.bx, h.by) > h.w) continue;
+            }
             float& tt = p.foreground ? tf[k] : tb[k];
             const float t = intersect(p, Vec3f{0, 0, 0}, ds[k], kNear, tt);
             if (t > 0) {
@@ -282,7 +398,9 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
         else B = B * (1.f / n);
         // I = alpha F + (1 - alpha) B: the mean of the visible samples.
         I = F * alpha + B * (1.f - alpha);
-        if (hit[i] >= 0) {
+        if (is_static) {
+          cos_inc = cache_[i].cos_inc;
+        } else if (hit[i] >= 0) {
           const Primitive& p = sc.prims[hit[i]];
           Vec3f nn = normal_at(p, dc * out.depth(x, y));
           if (dot(nn, dc) > 0) nn = -nn;
@@ -301,14 +419,19 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
         const Vec3f d = Vec3f{-s.baseline, 0, 0} - X;
         const float dd = dot(d, d);
         const float tmin = 1e-3f / std::sqrt(dd);
-        for (std::uint16_t pi : casters_row) {
-          const Primitive& p = sc.prims[pi];
-          if (!may_hit(p, X, d, dd, 1.f)) continue;
-          if (intersect(p, X, d, tmin, 1.f) > 0) {
-            out.flags(x, y) |= kFlagProjectorShadow;
-            break;
+        bool blocked = is_static && cache_[i].projector_blocked;
+        const bool skip = is_static && (dyn_bound_.br < 0 || !may_hit(dyn_bound_, X, d, dd, 1.f));
+        if (!blocked && !skip) {
+          for (std::uint16_t pi : is_static ? dcasters_row : casters_row) {
+            const Primitive& p = sc.prims[pi];
+            if (!may_hit(p, X, d, dd, 1.f)) continue;
+            if (intersect(p, X, d, tmin, 1.f) > 0) {
+              blocked = true;
+              break;
+            }
           }
         }
+        if (blocked) out.flags(x, y) |= kFlagProjectorShadow;
       }
     }
   }

@@ -44,6 +44,22 @@ class Renderer {
   int tiles_x_ = 0, tiles_y_ = 0;
   std::vector<std::int16_t> hit_;  // per-frame workspaces, reused
   std::vector<std::uint8_t> near_hair_, fg_;
+  // Dynamic-only lists (primitives from static_count on).
+  std::vector<std::vector<std::uint16_t>> dtiles_, drows_;
+  std::vector<std::uint16_t> dcasters_;
+  Primitive dyn_bound_;  // bounding sphere of all dynamic casters (br < 0: none)
+  // Static cache: per pixel hit, depth, incidence, albedo, diffuse term (static shadows
+  // included) and projector occlusion by static primitives.
+  struct StaticPixel {
+    float t, cos_inc, diffuse;
+    Vec3f albedo;
+    std::int16_t prim;
+    std::uint8_t projector_blocked;
+  };
+  std::vector<StaticPixel> cache_;
+  std::uint64_t cache_key_ = 0;
+  int cache_w_ = 0, cache_h_ = 0;
+  void build_cache(const SceneFrame& scene, const RenderSettings& s);
 };
 
 constexpr int kTile = 16;

@@ -26,6 +26,11 @@ struct SceneFrame {
   float light_intensity = 0.7f;
   float ambient = 0.35f;
   float gain = 1.f;  // global illumination (slow changes)
+  // The first `static_count` primitives, the light and the camera do not change between frames
+  // with the same non-zero `static_key`: the renderer then caches their per-pixel hits,
+  // textures and shadows and only traces the others (the actor) per frame.
+  int static_count = 0;
+  std::uint64_t static_key = 0;
 };
 
 // Camera pose: position in the world (y up) and pitch (radians, positive looks up), yaw about y.

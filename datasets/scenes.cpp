@@ -209,8 +209,13 @@ class SceneGenerator : public SequenceGenerator {
     if (index < 0 || index >= info_.frames)
       throw UsageError("frame " + std::to_string(index) + " is outside the sequence");
     SceneFrame& sf = frame_;
-    sf.prims = static_;
-    sf.materials = spec_.materials;
+    if (sf.prims.size() < static_.size() || !sf.static_key) {
+      sf.prims = static_;
+      sf.materials = spec_.materials;
+    }
+    sf.prims.resize(static_.size());
+    sf.static_count = int(static_.size());
+    sf.static_key = 1;  // camera, light and static primitives never change within a sequence
     sf.light = cam_from_world_.apply(spec_.light);
     sf.light_intensity = spec_.intensity;
     sf.ambient = spec_.ambient;

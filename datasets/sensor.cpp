@@ -73,21 +73,34 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
       const std::size_t i = std::size_t(y) * W + x;
       white_[i] = gaussian(hash_key(seed, fr, i, kStreamDepthNoise));
     }
-  // Borders wrap around (periodic), which keeps the variance exactly 1 everywhere.
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      float s = 0;
-      for (int j = -R; j <= R; ++j) s += k[j + R] * white_[std::size_t(y) * W + (x + j + W) % W];
-      tmp_[std::size_t(y) * W + x] = s;
+  // Borders wrap around (periodic), which keeps the variance exactly 1 everywhere. Rows are
+  // padded so that the inner loops are plain (vectorisable) multiply-adds.
+#pragma omp parallel
+  {
+    std::vector<float> row(std::size_t(W) + 2 * R);
+#pragma omp for schedule(static)
+    for (int y = 0; y < H; ++y) {
+      const float* src = &white_[std::size_t(y) * W];
+      for (int x = -R; x < W + R; ++x) row[x + R] = src[((x % W) + W) % W];
+      float* dst = &tmp_[std::size_t(y) * W];
+      for (int x = 0; x < W; ++x) dst[x] = 0;
+      for (int j = 0; j <= 2 * R; ++j) {
+        const float kj = k[j];
+        const float* r = row.data() + j;
+        for (int x = 0; x < W; ++x) dst[x] += kj * r[x];
+      }
     }
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      float s = 0;
-      for (int j = -R; j <= R; ++j) s += k[j + R] * tmp_[std::size_t((y + j + H) % H) * W + x];
-      field_[std::size_t(y) * W + x] = s;
+#pragma omp for schedule(static)
+    for (int y = 0; y < H; ++y) {
+      float* dst = &field_[std::size_t(y) * W];
+      for (int x = 0; x < W; ++x) dst[x] = 0;
+      for (int j = -R; j <= R; ++j) {
+        const float kj = k[j + R];
+        const float* r = &tmp_[std::size_t(((y + j) % H + H) % H) * W];
+        for (int x = 0; x < W; ++x) dst[x] += kj * r[x];
+      }
     }
+  }
 
   // 2. Depth discontinuities (jump over 4 % of the depth) and the band within 2 px of them.
 #pragma omp parallel for schedule(static)
@@ -103,17 +116,23 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
       }
       edge_[std::size_t(y) * W + x] = e;
     }
+  // Band: dilation by a 5x5 square, separably (rows into band_, then columns into tmp8).
 #pragma omp parallel for schedule(static)
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      bool b = false;
-      for (int dy = -2; dy <= 2 && !b; ++dy)
-        for (int dx = -2; dx <= 2 && !b; ++dx) {
-          const int xx = x + dx, yy = y + dy;
-          if (xx >= 0 && yy >= 0 && xx < W && yy < H) b = edge_[std::size_t(yy) * W + xx];
-        }
+      std::uint8_t b = 0;
+      for (int dx = std::max(0, x - 2); dx <= std::min(W - 1, x + 2); ++dx) b |= edge_[std::size_t(y) * W + dx];
       band_[std::size_t(y) * W + x] = b;
     }
+  band2_.resize(N);
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      std::uint8_t b = 0;
+      for (int dy = std::max(0, y - 2); dy <= std::min(H - 1, y + 2); ++dy) b |= band_[std::size_t(dy) * W + x];
+      band2_[std::size_t(y) * W + x] = b;
+    }
+  band_.swap(band2_);
 
   // 3. Per pixel: noise, quantization, lateral jitter and misregistration in the edge band, NMD.
   const float fb = K.fx * P.baseline;
@@ -168,10 +187,10 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
       const Vec3f c = in.colour(x, y);
       const float cs[3] = {c.x, c.y, c.z};
       std::uint8_t o[3];
+      const std::uint64_t hc = hash_key(seed, fr, i, kStreamColour);
       for (int ch = 0; ch < 3; ++ch) {
         float v = cs[ch];
-        if (P.colour_noise > 0)
-          v += P.colour_noise * gaussian(hash_key(seed, fr, i * 3 + ch, kStreamColour));
+        if (P.colour_noise > 0) v += P.colour_noise * gaussian(ch == 0 ? hc : mix64(hc + ch));
         o[ch] = std::uint8_t(clamp_value(std::nearbyint(v), 0.f, 255.f));
       }
       out.color(x, y) = {o[0], o[1], o[2]};

@@ -44,7 +44,7 @@ class Sensor {
 
  private:
   std::vector<float> white_, tmp_, field_;
-  std::vector<std::uint8_t> edge_, band_;
+  std::vector<std::uint8_t> edge_, band_, band2_;
 };
 
 }  // namespace t3d::synth
