@@ -18,17 +18,23 @@ fs::path temporary_sibling(const fs::path& final_path) {
                    "-" + std::to_string(rd() % 1000000));
 }
 
-void check_target(const fs::path& final_path, bool force) {
+// Creates the missing parents of `final_path`; returns the top-most folder created (empty when
+// none), which is removed again when the output is abandoned: a failed run leaves nothing.
+fs::path check_target(const fs::path& final_path, bool force) {
   if (final_path.empty()) throw UsageError("empty output path");
   if (fs::exists(final_path) && !force)
     throw UsageError(final_path.string() + " already exists (use --force to replace it)");
   const fs::path parent = final_path.parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
+  if (parent.empty() || fs::exists(parent)) return {};
+  fs::path top = parent;
+  while (top.has_parent_path() && top.parent_path() != top && !fs::exists(top.parent_path())) top = top.parent_path();
+  fs::create_directories(parent);
+  return top;
 }
 }  // namespace
 
 OutputDir::OutputDir(const fs::path& final_path, bool force) : final_(final_path), force_(force) {
-  check_target(final_, force_);
+  created_ = check_target(final_, force_);
   tmp_ = temporary_sibling(final_);
   fs::create_directories(tmp_);
 }
@@ -37,6 +43,7 @@ OutputDir::~OutputDir() {
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(tmp_, ec);
+    if (!created_.empty()) fs::remove_all(created_, ec);
   }
 }
 
@@ -51,7 +58,7 @@ void OutputDir::commit() {
 }
 
 OutputFile::OutputFile(const fs::path& final_path, bool force) : final_(final_path), force_(force) {
-  check_target(final_, force_);
+  created_ = check_target(final_, force_);
   tmp_ = temporary_sibling(final_);
   tmp_ += final_.extension();  // keep the extension: writers pick the format from it
 }
@@ -60,6 +67,7 @@ OutputFile::~OutputFile() {
   if (!committed_) {
     std::error_code ec;
     fs::remove(tmp_, ec);
+    if (!created_.empty()) fs::remove_all(created_, ec);
   }
 }
 

@@ -2,6 +2,7 @@
 // Atomic output folders: everything is written into a temporary sibling folder which is renamed
 // to the final path only by commit(). A failed run (exception, early return) leaves nothing.
 // An existing final path is an error unless `force` is set, in which case it is replaced.
+// Missing parent folders are created, and removed again when nothing is committed.
 #include <filesystem>
 #include <string>
 
@@ -21,7 +22,7 @@ class OutputDir {
   void commit();
 
  private:
-  std::filesystem::path final_, tmp_;
+  std::filesystem::path final_, tmp_, created_;  // created_: parent folders made for it
   bool force_, committed_ = false;
 };
 
@@ -34,7 +35,7 @@ class OutputFile {
   void commit();
 
  private:
-  std::filesystem::path final_, tmp_;
+  std::filesystem::path final_, tmp_, created_;
   bool force_, committed_ = false;
 };
 

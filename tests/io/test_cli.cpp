@@ -154,6 +154,9 @@ TEST(Cli, ConvertOfBadInputLeavesNoOutput) {
   test::write_bytes(tmp / "p/depth/002.png", "\x89PNG\r\n\x1a\nbroken");
   EXPECT_EQ(run("convert " + q(tmp / "p") + " " + q(tmp / "out")), 3);
   EXPECT_TRUE(only_entries(tmp.path, {"p"})) << "output or temporary folder left behind";
+  // Also when the output's parent folders had to be created.
+  EXPECT_EQ(run("convert " + q(tmp / "p") + " " + q(tmp / "new/deeper/out")), 3);
+  EXPECT_TRUE(only_entries(tmp.path, {"p"})) << "created parent folders left behind";
   // Colour and depth of different sizes.
   pairs(tmp / "s", 2);
   cv::imwrite((tmp / "s/color/001.png").string(), cv::Mat(6, 9, CV_8UC3, cv::Scalar(1, 2, 3)));
