@@ -17,9 +17,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// TELE3D_BIN, else the tool built beside these tests.
 std::string bin() {
   const char* b = std::getenv("TELE3D_BIN");
-  return b && fs::exists(b) ? b : "";
+  if (b && *b) return fs::exists(b) ? b : "";
+#ifdef TELE3D_DEFAULT_BIN
+  if (fs::exists(TELE3D_DEFAULT_BIN)) return TELE3D_DEFAULT_BIN;
+#endif
+  return "";
 }
 
 #define T3D_REQUIRE_BIN()                                           \
