@@ -74,21 +74,31 @@ std::string basename_of(const std::string& path) {
   return p.filename().string();
 }
 
-// Surface type: from gt/meta.json (a non-empty "cylinders" list), else from the name.
+// Surface type and GT object. "auto": a sequence named like a cylinder capture (thesis-cylinder-*,
+// cylinder) with a cylinder in gt/meta.json evaluates that cylinder; everything else evaluates a
+// plane: the largest GT object that meta.json lists as a plane (walls, floor), or the most frequent
+// object id when meta.json lists none. (Scenes such as room or actor-* contain small cylinders,
+// table legs and limbs, which are not the surface to judge.)
 std::string detect_surface(const io::SequenceReader& seq, const std::string& requested,
-                           int& object_id) {
+                           int& object_id, std::vector<int>& plane_ids) {
   object_id = 0;
-  if (requested != "auto") return requested;
+  plane_ids.clear();
   const json meta = seq.meta();
-  if (meta.is_object() && meta.contains("cylinders") && meta["cylinders"].is_array() &&
-      !meta["cylinders"].empty()) {
-    const json& c = meta["cylinders"][0];
+  auto id_of = [](const json& o) {
     for (const char* key : {"object_id", "id"})
-      if (c.contains(key) && c[key].is_number_integer()) object_id = c[key].get<int>();
-    return "cylinder";
-  }
-  if (basename_of(seq.info().path).find("cylinder") != std::string::npos) return "cylinder";
-  return "plane";
+      if (o.contains(key) && o[key].is_number_integer()) return o[key].get<int>();
+    return 0;
+  };
+  const bool named_cylinder = basename_of(seq.info().path).find("cylinder") != std::string::npos;
+  const bool meta_cylinder = meta.is_object() && meta.contains("cylinders") &&
+                             meta["cylinders"].is_array() && !meta["cylinders"].empty();
+  if (meta.is_object() && meta.contains("planes") && meta["planes"].is_array())
+    for (const auto& p : meta["planes"])
+      if (id_of(p)) plane_ids.push_back(id_of(p));
+  std::string surface = requested;
+  if (surface == "auto") surface = named_cylinder ? "cylinder" : "plane";
+  if (surface == "cylinder" && meta_cylinder) object_id = id_of(meta["cylinders"][0]);
+  return surface;
 }
 
 void write_text(const std::filesystem::path& p, const std::string& text) {
@@ -128,7 +138,8 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
     acc.push_back(std::move(a));
   }
   int object_id = 0;
-  const std::string surface = detect_surface(seq, o.surface, object_id);
+  std::vector<int> plane_ids;
+  const std::string surface = detect_surface(seq, o.surface, object_id, plane_ids);
   if (surface != "plane" && surface != "cylinder")
     throw UsageError("unknown surface '" + surface + "' (auto, plane or cylinder)");
 
@@ -150,7 +161,9 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
       region = roi_mask(o.roi, w, h);
       region_kind = "roi";
     } else if (gt && !gt->object_id.empty()) {
-      region = object_region(*gt, object_id);
+      // Eroded by the edge band: silhouette pixels belong to the edge metric, not the surface's.
+      region = object_region(*gt, object_id, surface == "plane" ? plane_ids : std::vector<int>{},
+                             o.edge.band_px + 1);
       region_kind = "gt-object";
     } else {
       region = plane_region(raw.depth, raw.depth_scale, K, o.plane_rank, o.plane_inlier_steps);
@@ -429,9 +442,10 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
     if (!full.empty()) {
       cv::Mat top = compose_row(full, captions), bottom = compose_row(zoomed, captions), both;
       cv::vconcat(top, bottom, both);
-      if (both.cols > 1920) cv::resize(both, both, {}, 1920.0 / both.cols, 1920.0 / both.cols,
-                                       cv::INTER_AREA);
-      if (!cv::imwrite((out_dir / "mesh.png").string(), both))
+      if (both.cols > o.mesh_max_width)
+        cv::resize(both, both, {}, double(o.mesh_max_width) / both.cols,
+                   double(o.mesh_max_width) / both.cols, cv::INTER_AREA);
+      if (!cv::imwrite((out_dir / "mesh.png").string(), both, {cv::IMWRITE_PNG_COMPRESSION, 9}))
         throw InputError((out_dir / "mesh.png").string(), "cannot write PNG");
       figures.push_back("mesh.png");
     }

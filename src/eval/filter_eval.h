@@ -42,6 +42,7 @@ struct FilterEvalOptions {
   // Methods shown side by side in the figures (those evaluated, in this order).
   std::vector<std::string> figure_methods = {"none", "bilateral-kinfu", "msda"};
   bool write_meshes = true;  // shaded-mesh panels (the slowest figure)
+  int mesh_max_width = 1280; // the mesh figure is scaled down to at most this width
   double plane_inlier_steps = 4;   // RANSAC band: max(k * step(z), 4 mm) at the median depth
   EdgeOptions edge;
 };

@@ -37,12 +37,17 @@ cv::Mat largest_component(const cv::Mat& mask) {
 
 }  // namespace
 
-Image<std::uint8_t> object_region(const GroundTruthFrame& gt, int id) {
+Image<std::uint8_t> object_region(const GroundTruthFrame& gt, int id,
+                                  const std::vector<int>& candidates, int erode_px) {
   const auto& ids = gt.object_id;
   if (id == 0) {
     std::map<int, long> count;
-    for (std::size_t i = 0; i < ids.size(); ++i)
-      if (ids.data()[i]) ++count[ids.data()[i]];
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const int v = ids.data()[i];
+      if (v && (candidates.empty() ||
+                std::find(candidates.begin(), candidates.end(), v) != candidates.end()))
+        ++count[v];
+    }
     long best = 0;
     for (const auto& [k, c] : count)
       if (c > best) {
@@ -50,9 +55,13 @@ Image<std::uint8_t> object_region(const GroundTruthFrame& gt, int id) {
         id = k;
       }
   }
-  Image<std::uint8_t> out(ids.width(), ids.height(), std::uint8_t(0));
-  for (std::size_t i = 0; i < ids.size(); ++i) out.data()[i] = (id && ids.data()[i] == id) ? 255 : 0;
-  return out;
+  cv::Mat m(ids.height(), ids.width(), CV_8U);
+  for (int y = 0; y < ids.height(); ++y)
+    for (int x = 0; x < ids.width(); ++x) m.at<std::uint8_t>(y, x) = (id && ids(x, y) == id) ? 255 : 0;
+  if (erode_px > 0)
+    cv::erode(m, m, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * erode_px + 1, 2 * erode_px + 1)),
+              cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  return from_mat(m);
 }
 
 Image<std::uint8_t> plane_region(const Image<std::uint16_t>& depth, float scale,

@@ -82,7 +82,11 @@ std::string f2(const json& v, int prec = 2) {
 
 // Stage times of msda (Table 3.1) on `device`, median over `reps` runs, milliseconds.
 json time_msda_stages(const Frame& f, Device device, int reps) {
-  depth::MsdaPipeline pipe(depth::MsdaOptions{}, device);
+  // The registry's msda (the options `tele3d filter --method msda` uses), stage by stage.
+  auto flt = baselines::make_filter("msda", {}, device);
+  auto* msda = dynamic_cast<depth::MsdaFilter*>(flt.get());
+  if (!msda) return nullptr;
+  depth::MsdaPipeline& pipe = msda->pipeline();
   const Image<std::uint16_t> in = f.depth.to(device);
   Image<std::uint16_t> out(f.width(), f.height(), device);
   std::vector<double> t1, t2, t3;
@@ -109,7 +113,7 @@ json time_msda_stages(const Frame& f, Device device, int reps) {
   }
   return {{"multiscale_ms", median(t1)}, {"direction_ms", median(t2)}, {"filtering_ms", median(t3)},
           {"total_ms", median(t1) + median(t2) + median(t3)}, {"reps", reps},
-          {"size", {f.width(), f.height()}}};
+          {"size", {f.width(), f.height()}}, {"device", to_string(device)}};
 }
 
 // Whole-filter time per frame (CPU frame in and out: uploads/downloads included on CUDA).
@@ -194,6 +198,7 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
     c.eval.methods = methods;
     c.eval.first_frame = first;
     c.eval.frames = nsyn;
+    c.eval.write_meshes = group == "thesis" || group == "edge";  // Fig. 3.7 cases
     cases.push_back(std::move(c));
   };
   for (const char* p : {"thesis-wall-1.0", "thesis-wall-1.5", "thesis-cylinder-1.0", "thesis-cylinder-1.5"})
@@ -221,6 +226,7 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
     c.eval.methods = methods;
     c.eval.frames = frames;
     c.eval.plane_rank = plane_rank;
+    c.eval.write_meshes = name == "walls_seq" || name == "tum_office-plane0";
     cases.push_back(std::move(c));
   };
   const fs::path real = data / "real";
@@ -334,7 +340,8 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     return "not measured on this machine";
   };
   std::ostringstream t31, t32;
-  const json cs = timing["cpu"].value("msda_stages", json::object());
+  json cs = timing["cpu"].value("msda_stages", json::object());
+  if (!cs.is_object()) cs = json::object();
   t31 << "## Table 3.1: msda time per stage, CPU vs GPU (640x480, thesis-wall-1.0)\n\n"
       << "CPU: " << cpu_name << " (" << env.value("cpu_threads", 0) << " threads, measured in this run)  \n"
       << "GPU: " << (gpu_name.empty() ? "none on this machine" : gpu_name)

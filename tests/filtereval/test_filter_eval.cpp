@@ -105,8 +105,9 @@ TEST(FilterEval, EdgeMetricsOnBoxBeforePlane) {
   ASSERT_TRUE(m["edge_rmse_mm"].is_number());
   EXPECT_LT(m["edge_rmse_mm"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(m["flying_fraction"].get<double>(), 0.0);
-  // The region is the largest GT object (the plane, id 1), not the box.
-  EXPECT_EQ(r["region"]["pixels"], s.w * s.h - 20 * 20);
+  // The region is the largest GT object (the plane, id 1), not the box, eroded by band + 1 = 4 px
+  // around the box's silhouette (the image border is not a silhouette).
+  EXPECT_EQ(r["region"]["pixels"], s.w * s.h - 28 * 28);
 }
 
 TEST(FilterEval, UnknownMethodIsUsageError) {
