@@ -18,8 +18,8 @@ function(tele3d_add_test name kind)
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${exe} PRIVATE ${T_LIBS} tele3d_core GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${exe} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT
-      "TELE3D_DATA=${PROJECT_SOURCE_DIR}/../shared/data;TELE3D_BIN=${CMAKE_BINARY_DIR}/bin/tele3d")
+    PROPERTIES ENVIRONMENT "TELE3D_DATA=${PROJECT_SOURCE_DIR}/../shared/data"
+               ENVIRONMENT_MODIFICATION "TELE3D_BIN=set:${CMAKE_BINARY_DIR}/bin/tele3d")
 endfunction()
 
 add_subdirectory(core)
