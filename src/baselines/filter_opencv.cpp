@@ -72,7 +72,9 @@ class JointBilateral : public GuidedBase {
 
  protected:
   void run(const cv::Mat& guide, const cv::Mat& src, cv::Mat& dst) override {
-    cv::ximgproc::jointBilateralFilter(guide, src, dst, d_, sc_, ss_);
+    cv::Mat g;  // the joint image must have the source's depth (CV_32F)
+    guide.convertTo(g, CV_32F);
+    cv::ximgproc::jointBilateralFilter(g, src, dst, d_, sc_, ss_);
   }
 
  private:

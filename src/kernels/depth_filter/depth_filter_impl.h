@@ -209,7 +209,10 @@ struct MultiScale {
       const int r = P.radius[i];
       const int x0 = imax(x - r, 0), y0 = imax(y - r, 0);
       const int x1 = imin(x + r + 1, depth.width), y1 = imin(y + r + 1, depth.height);
-      const Moments m = box_sum(integral, x0, y0, x1, y1);
+      // Leave-one-out: the distribution of the neighbourhood without the pixel itself, so an
+      // outlier cannot make itself conform (and mu of a noise pixel is its neighbours' plane).
+      Moments m = box_sum(integral, x0, y0, x1, y1);
+      m.sub(pixel_moments(d, x, y));
       const int side = 2 * r + 1;
       if (m.n < 3 || double(m.n) < double(P.min_support) * double(side * side)) continue;
       const PlaneFit f = fit_plane(m, x, y);

@@ -1,0 +1,101 @@
+// OpenCV-backed baselines, the method registry and the CLI's exit codes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "baselines/filter_methods.h"
+#include "core/errors.h"
+#include "sim.h"
+
+using namespace t3d;
+
+namespace {
+Frame plane_frame() {
+  Frame f;
+  f.depth = test::render(96, 72, [](int x, int y) { return 1500.0 + 0.8 * x + 0.2 * y; }, 2.0, 4);
+  f.depth(10, 10) = 0;
+  f.color = Image<Rgb8>(96, 72, Rgb8{120, 120, 120});
+  f.depth_scale = 1000.f;
+  return f;
+}
+double rmse(const Image<std::uint16_t>& d) {
+  double se = 0;
+  int n = 0;
+  for (int y = 12; y < 60; ++y)
+    for (int x = 12; x < 84; ++x)
+      if (d(x, y)) {
+        se += std::pow(d(x, y) - (1500.0 + 0.8 * x + 0.2 * y), 2);
+        ++n;
+      }
+  return std::sqrt(se / n);
+}
+}  // namespace
+
+TEST(FilterMethods, EveryMethodRunsAndKeepsSize) {
+  const Frame in = plane_frame();
+  for (const auto& name : baselines::filter_method_names()) {
+    auto f = baselines::make_filter(name, {}, Device::CPU);
+    Frame out;
+    f->process(in, out);
+    ASSERT_EQ(out.depth.width(), 96) << name;
+    EXPECT_EQ(out.depth_scale, 1000.f);
+    if (name != "none" && name != "rs-temporal") EXPECT_LT(rmse(out.depth), rmse(in.depth)) << name;
+  }
+}
+
+TEST(FilterMethods, GuidedFiltersKeepHoles) {
+  const Frame in = plane_frame();
+  for (const char* name : {"joint-bilateral", "guided", "depth-cleaner"}) {
+    Frame out;
+    baselines::make_filter(name, {}, Device::CPU)->process(in, out);
+    EXPECT_EQ(out.depth(10, 10), 0) << name;
+  }
+}
+
+TEST(FilterMethods, TemporalFilterAveragesStaticScene) {
+  auto f = baselines::make_filter("rs-temporal", {}, Device::CPU);
+  Frame out;
+  double first = 0, last = 0;
+  for (int i = 0; i < 8; ++i) {
+    Frame in;
+    in.depth = test::render(96, 72, [](int x, int y) { return 1500.0 + 0.8 * x + 0.2 * y; }, 2.0, 10 + i);
+    in.depth_scale = 1000.f;
+    f->process(in, out);
+    (i == 0 ? first : last) = rmse(out.depth);
+  }
+  EXPECT_LT(last, first);
+  f->reset();
+}
+
+TEST(FilterMethods, BadOptionsAreUsageErrors) {
+  EXPECT_THROW(baselines::make_filter("nope", {}, Device::CPU), UsageError);
+  EXPECT_THROW(baselines::make_filter("msda", {{"sigma_d", "-1"}}, Device::CPU), UsageError);
+  EXPECT_THROW(baselines::make_filter("msda", {{"sigma_e", "abc"}}, Device::CPU), UsageError);
+  EXPECT_THROW(baselines::make_filter("msda", {{"scales", "3,4"}}, Device::CPU), UsageError);
+  EXPECT_THROW(baselines::make_filter("bilateral-kinfu", {{"what", "1"}}, Device::CPU), UsageError);
+  EXPECT_THROW(baselines::make_filter("guided", {{"eps", "-3"}}, Device::CPU), UsageError);
+  EXPECT_NO_THROW(baselines::make_filter("msda", {{"scales", "3,9,17"}, {"t_cov", "2"}}, Device::CPU));
+}
+
+// CLI: bad method / negative sigma -> exit code 2 and no output folder.
+TEST(FilterCli, ExitCodes) {
+  const char* bin = std::getenv("TELE3D_BIN");
+  const char* data = std::getenv("TELE3D_DATA");
+  if (!bin || !std::filesystem::exists(bin)) GTEST_SKIP() << "TELE3D_BIN not set or not built";
+  if (!data || !std::filesystem::exists(std::string(data) + "/real/walls_seq"))
+    GTEST_SKIP() << "TELE3D_DATA/real/walls_seq absent";
+  const auto out = std::filesystem::temp_directory_path() / "t3d_depth_cli_test";
+  std::filesystem::remove_all(out);
+  const std::string base = std::string(bin) + " -q filter --in " + data + "/real/walls_seq --last 0 --out " + out.string();
+  auto code = [](const std::string& cmd) { return WEXITSTATUS(std::system((cmd + " 2>/dev/null").c_str())); };
+  EXPECT_EQ(code(base + " --method nope"), 2);
+  EXPECT_EQ(code(base + " --method msda --param sigma_d=-1"), 2);
+  EXPECT_EQ(code(base + " --method msda --param t_cov"), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(code(base + " --method msda --debug"), 0);
+  EXPECT_TRUE(std::filesystem::exists(out / "debug" / "labels" / "000000.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "depth" / "000000.png"));
+  std::filesystem::remove_all(out);
+}
