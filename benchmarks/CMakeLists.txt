@@ -4,6 +4,7 @@
 # found through RPATH $ORIGIN. Each area adds its bench_<area>.cpp to the list below.
 find_package(benchmark REQUIRED)
 add_executable(tele3d_bench
+  bench_depth.cpp
   bench_geometry.cpp
   bench_synth.cpp
   bench_matting.cpp
@@ -23,3 +24,8 @@ if(_bench_lib)
 endif()
 target_link_libraries(tele3d_bench PRIVATE tele3d_matting)  # matting
 target_link_libraries(tele3d_bench PRIVATE tele3d_datasets)  # synth
+# depth: tele3d_bench needs the algorithms library; the OpenCV comparison is a host benchmark.
+target_link_libraries(tele3d_bench PRIVATE tele3d_depth)
+add_executable(tele3d_host_bench bench_depth_host.cpp)
+target_include_directories(tele3d_host_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tele3d_host_bench PRIVATE tele3d_depth ${OpenCV_LIBS} benchmark::benchmark benchmark::benchmark_main)
