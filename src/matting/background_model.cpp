@@ -38,9 +38,14 @@ void BackgroundModel::on_reset() {
 }
 
 float BackgroundModel::next_learning_rate() const {
+  // Learning (n <= learn_frames): 1/n, the running average of KB's "expected sufficient
+  // statistics" window. Afterwards a constant 1/history (KB's L-recent window), or 0 when frozen.
+  // (OpenCV's MOG uses 1/min(n, history) throughout; with a short learning phase that absorbs a
+  // still foreground within a few frames, so online updates start at the slow rate.)
   const int n = frames_ + 1;
-  if (!opt_.update_online && n > opt_.learn_frames) return 0.f;
-  return float(1.0 / double(std::min(n, opt_.history)));
+  if (n <= opt_.learn_frames) return float(1.0 / double(n));
+  if (!opt_.update_online) return 0.f;
+  return float(1.0 / double(opt_.history));
 }
 
 GmmParams BackgroundModel::params(const GmmOptions& o, int channels, float rate) {

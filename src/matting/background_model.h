@@ -27,9 +27,9 @@ struct BackgroundModelOptions {
   // Depth in disparity units (1/subpixel px, Kinect: 1/8 px), where sensor noise is about
   // uniform over the range; see README.md for the choice.
   GmmOptions depth{5, 0.7f, 2.5f, 2.f, 8.f, 0.05f};
-  int history = 200;          // [1, inf) window L: learning rate of frame n is 1 / min(n, L)
+  int history = 300;          // [1, inf) window L: online learning rate 1/L after learn_frames
   bool update_online = true;  // false: the model is frozen after learn_frames frames
-  int learn_frames = 60;      // [1, inf) background-only frames (usually the sequence's)
+  int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
   void validate() const;
 };
 

@@ -23,7 +23,7 @@ TEST(MogAgreement, ColourMaskAgreesWithOpenCvOnAnActorSequence) {
   g.height = 240;
   auto gen = synth::make_generator("actor-1", g);
   matting::BackgroundModelOptions o;
-  o.history = 200;
+  o.learn_frames = 30;
   matting::BackgroundModel ours(o);
   auto mog = cv::bgsegm::createBackgroundSubtractorMOG(o.history, o.color.nmixtures,
                                                        o.color.background_ratio,
@@ -33,11 +33,12 @@ TEST(MogAgreement, ColourMaskAgreesWithOpenCvOnAnActorSequence) {
   for (int i = 0; i < g.frames; ++i) {
     synth::SynthFrame f;
     gen->render(i, f, {false, false, false});
+    const double rate = ours.next_learning_rate();  // the same schedule for both
     ours.process_color(f.frame.color, mask);
     cv::Mat img(f.frame.color.height(), f.frame.color.width(), CV_8UC3,
                 const_cast<Rgb8*>(f.frame.color.data()));
     cv::Mat ref;
-    mog->apply(img, ref, -1);  // learning rate 1 / min(n, history), as ours
+    mog->apply(img, ref, rate);
     for (int y = 0; y < ref.rows; ++y)
       for (int x = 0; x < ref.cols; ++x) {
         const bool a = mask(x, y) != 0, b = ref.at<std::uint8_t>(y, x) != 0;
