@@ -13,4 +13,5 @@ target_link_libraries(tele3d PRIVATE tele3d_datasets)  # synth
 target_sources(tele3d PRIVATE cmd_matte.cpp cmd_eval_masks.cpp)  # foreground
 target_link_libraries(tele3d PRIVATE tele3d_matting tele3d_eval)  # foreground
 target_sources(tele3d PRIVATE cmd_filter.cpp)  # depth
+target_sources(tele3d PRIVATE cmd_demo.cpp)  # lead
 target_link_libraries(tele3d PRIVATE tele3d_baselines)  # depth
