@@ -186,7 +186,7 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
   const std::vector<std::string> methods =
       quick ? std::vector<std::string>{"none", "bilateral-kinfu", "bilateral-11", "msda"}
             : available_methods();
-  const int nsyn = quick ? 1 : 3;
+  const int nsyn = quick ? 1 : 2;  // frames per synthetic case (static scenes: new noise each frame)
   std::vector<Case> cases;
   auto synth_case = [&](std::string name, std::string group, std::string preset,
                         std::map<std::string, std::string> params, int first, std::string note) {
