@@ -181,6 +181,49 @@ void Renderer::build_tiles(const SceneFrame& sc, const RenderSettings& s) {
   }
 }
 
+void Renderer::build_light_grid(const std::vector<Primitive>& prims, const Vec3f& L) {
+  LightGrid& g = lgrid_;
+  g.on = false;
+  if (dyn_bound_.br < 0) return;
+  const Vec3f cl = dyn_bound_.bc - L;
+  const float dist = norm(cl);
+  if (dist <= 1.05f * dyn_bound_.br) return;  // light among the casters: test them all
+  g.w = cl * (1.f / dist);
+  const Vec3f hint = std::fabs(g.w.x) < 0.9f ? Vec3f{1, 0, 0} : Vec3f{0, 1, 0};
+  g.u = normalized(cross(hint, g.w));
+  g.v = cross(g.w, g.u);
+  g.cells.resize(LightGrid::kCells * LightGrid::kCells);
+  for (auto& c : g.cells) c.clear();
+  // Bounds of each caster in (a, b): x/z over [xc-r, xc+r] x [zc-r, zc+r] is extreme at corners.
+  struct Box { float a0, a1, b0, b1; };
+  std::vector<Box> boxes;
+  float half = 0;
+  for (std::uint16_t i : dcasters_) {
+    const Primitive& p = prims[i];
+    const Vec3f q = p.bc - L;
+    const float xc = dot(q, g.u), yc = dot(q, g.v), zc = dot(q, g.w), r = p.br;
+    if (zc - r <= 1e-3f) return;  // a caster reaches behind the light's plane: no grid
+    auto range = [&](float c, float& lo, float& hi) {
+      const float t[4] = {(c - r) / (zc - r), (c - r) / (zc + r), (c + r) / (zc - r), (c + r) / (zc + r)};
+      lo = *std::min_element(t, t + 4);
+      hi = *std::max_element(t, t + 4);
+    };
+    Box b;
+    range(xc, b.a0, b.a1);
+    range(yc, b.b0, b.b1);
+    boxes.push_back(b);
+    half = std::max({half, std::fabs(b.a0), std::fabs(b.a1), std::fabs(b.b0), std::fabs(b.b1)});
+  }
+  g.half = half * 1.001f;
+  const int G = LightGrid::kCells;
+  auto cell = [&](float a) { return clamp_value(int((a / g.half * 0.5f + 0.5f) * G), 0, G - 1); };
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    for (int cb = cell(boxes[k].b0); cb <= cell(boxes[k].b1); ++cb)
+      for (int ca = cell(boxes[k].a0); ca <= cell(boxes[k].a1); ++ca)
+        g.cells[std::size_t(cb) * G + ca].push_back(dcasters_[k]);
+  g.on = true;
+}
+
 void Renderer::build_cache(const SceneFrame& sc, const RenderSettings& s) {
   const int W = s.width, H = s.height;
   const Intrinsics K = s.K;
@@ -253,11 +296,22 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
   near_hair.resize(hit.size());
   fgmask.resize(hit.size());
   // Light visibility of a static point through the dynamic casters only.
+  build_light_grid(sc.prims, sc.light);
   auto dyn_lit = [&](const Vec3f& X) {
     if (dyn_bound_.br < 0) return true;
     const Vec3f d = sc.light - X;
     if (!may_hit(dyn_bound_, X, d, dot(d, d), 1.f)) return true;
-    return lit_by(sc, dcasters_, X);
+    if (!lgrid_.on) return lit_by(sc, dcasters_, X);
+    // Occluders lie on the segment, i.e. in the direction of X as seen from the light.
+    const Vec3f D = X - sc.light;
+    const float dz = dot(D, lgrid_.w);
+    if (dz <= 0) return true;
+    const float a = dot(D, lgrid_.u) / dz, b = dot(D, lgrid_.v) / dz;
+    if (std::fabs(a) >= lgrid_.half || std::fabs(b) >= lgrid_.half) return true;
+    const int G = LightGrid::kCells;
+    const int ca = clamp_value(int((a / lgrid_.half * 0.5f + 0.5f) * G), 0, G - 1);
+    const int cb = clamp_value(int((b / lgrid_.half * 0.5f + 0.5f) * G), 0, G - 1);
+    return lit_by(sc, lgrid_.cells[std::size_t(cb) * G + ca], X);
   };
   auto shade_static = [&](const StaticPixel& c, const Vec3f& dc) {
     const float diffuse = c.diffuse > 0 && dyn_lit(dc * c.t) ? c.diffuse : 0.f;
@@ -361,18 +415,25 @@ void Renderer::render(const SceneFrame& sc, const RenderSettings& s, RenderLayer
         int pf[kSuper * kSuper], pb[kSuper * kSuper];
         Vec3f ds[kSuper * kSuper];
         int covered = 0;
+        // Candidates for this pixel: every solid primitive of the tile and the strands passing
+        // within reach (subsamples are within 0.375 px of the centre; Hair2D::w has 0.75).
+        thread_local std::vector<std::uint16_t> cand;
+        cand.clear();
+        for (std::uint16_t pi : list) {
+          if (sc.prims[pi].hair) {
+            const Hair2D& h = hair2d_[pi];
+            if (h.w < 0 || seg_dist(float(x), float(y), h.ax, h.ay, h.bx, h.by) > h.w) continue;
+          }
+          cand.push_back(pi);
+        }
         for (int k = 0; k < kSuper * kSuper; ++k) {
           const float sx = x + ((k % kSuper) + 0.5f) * sub - 0.5f;
           const float sy = y + ((k / kSuper) + 0.5f) * sub - 0.5f;
           ds[k] = {(sx - K.cx) / K.fx, (sy - K.cy) / K.fy, 1.f};
           tf[k] = tb[k] = kFar;
           pf[k] = pb[k] = -1;
-          for (std::uint16_t pi : list) {
+          for (std::uint16_t pi : cand) {
             const Primitive& p = sc.prims[pi];
-            if (p.hair) {  // cheap image-space rejection of far strands
-              const Hair2D& h = hair2d_[pi];
-              if (h.w < 0 || seg_dist(sx, sy, h.ax, h.ay, h.bx, h.by) > h.w) continue;
-            }
             float& tt = p.foreground ? tf[k] : tb[k];
             const float t = intersect(p, Vec3f{0, 0, 0}, ds[k], kNear, tt);
             if (t > 0) {

@@ -48,6 +48,16 @@ class Renderer {
   std::vector<std::vector<std::uint16_t>> dtiles_, drows_;
   std::vector<std::uint16_t> dcasters_;
   Primitive dyn_bound_;  // bounding sphere of all dynamic casters (br < 0: none)
+  // Light-space grid of the dynamic casters: directions from the light in tangent-plane
+  // coordinates (a, b) = (D.u, D.v) / D.w, cells listing the casters whose bounds cover them.
+  struct LightGrid {
+    bool on = false;
+    Vec3f u, v, w;
+    float half = 0;  // grid covers [-half, half]^2
+    static constexpr int kCells = 32;
+    std::vector<std::vector<std::uint16_t>> cells;
+  } lgrid_;
+  void build_light_grid(const std::vector<Primitive>& prims, const Vec3f& light);
   // Static cache: per pixel hit, depth, incidence, albedo, diffuse term (static shadows
   // included) and projector occlusion by static primitives.
   struct StaticPixel {
