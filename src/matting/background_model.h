@@ -23,7 +23,7 @@ struct GmmOptions {
 
 struct BackgroundModelOptions {
   // Colour in 8-bit RGB levels. KB/OpenCV MOG defaults except noise_sigma (see README.md).
-  GmmOptions color{5, 0.7f, 2.5f, 6.f, 30.f, 0.05f};
+  GmmOptions color{5, 0.7f, 2.5f, 15.f, 30.f, 0.05f};
   // Depth in disparity units (1/subpixel px, Kinect: 1/8 px), where sensor noise is about
   // uniform over the range; see README.md for the choice.
   GmmOptions depth{5, 0.7f, 2.5f, 2.f, 8.f, 0.05f};
