@@ -95,6 +95,12 @@ void foreground_panels(io::SequenceReader& seq, Device device, const fs::path& p
   cv::imwrite(png.string(), all);
 }
 
+std::string params_text(const std::map<std::string, std::string>& params) {
+  std::string s;
+  for (const auto& [k, v] : params) s += (s.empty() ? "" : " ") + k + "=" + v;
+  return s.empty() ? "default parameters" : s;
+}
+
 }  // namespace
 
 nlohmann::json run_demo(const DemoOptions& opt) {
@@ -107,10 +113,12 @@ nlohmann::json run_demo(const DemoOptions& opt) {
     synth::GenOptions g;
     g.frames = opt.frames;
     g.seed = opt.seed;
+    g.params = opt.params;
     auto gen = synth::make_generator(opt.scene, g);
     write_synthetic_sequence(*gen, out / "input", false);
     input = (out / "input").string();
-    demo["input"] = {{"scene", opt.scene}, {"frames", opt.frames}, {"seed", opt.seed}};
+    demo["input"] = {{"scene", opt.scene}, {"frames", opt.frames}, {"seed", opt.seed},
+                     {"params", opt.params}};
   } else {
     demo["input"] = {{"path", input}};
   }
@@ -124,7 +132,8 @@ nlohmann::json run_demo(const DemoOptions& opt) {
   md << "# tele3d demo\n\n";
   md << "Input: " << (opt.input.empty() ? "synthetic `" + opt.scene + "` (" +
                                               std::to_string(opt.frames) + " frames, seed " +
-                                              std::to_string(opt.seed) + ", written to `input/`)"
+                                              std::to_string(opt.seed) + ", " + params_text(opt.params) +
+                                              ", written to `input/`)"
                                         : "`" + input + "`")
      << ", " << info.width << "x" << info.height << ", backend " << to_string(opt.device)
      << ".\n\n";
