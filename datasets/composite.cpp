@@ -28,6 +28,7 @@ class CompositeGenerator : public SequenceGenerator {
     info_.frames = o.frames;
     info_.sensor = "kinect-v1-sim (composite foreground over real background)";
     info_.baseline_m = sensor_.baseline;
+    info_.disparity_subpixel = sensor_.subpixel;
     meta_ = {{"scene", "composite"},
              {"seed", seed_},
              {"relief", {{"depth", r["depth"]}, {"relief", r["relief"]}, {"scale", r["scale"]}}},

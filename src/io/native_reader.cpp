@@ -53,6 +53,11 @@ class NativeReader : public SequenceReader {
     info_.frames = field<int>(j, "frames", fname);
     info_.background_frames = j.contains("background_frames") ? field<int>(j, "background_frames", fname) : 0;
     info_.sensor = j.contains("sensor") ? field<std::string>(j, "sensor", fname) : "";
+    if (j.contains("baseline_m")) info_.baseline_m = field<float>(j, "baseline_m", fname);
+    if (j.contains("disparity_subpixel"))
+      info_.disparity_subpixel = field<float>(j, "disparity_subpixel", fname);
+    if (!(info_.baseline_m > 0) || !(info_.disparity_subpixel > 0))
+      throw InputError(fname, "baseline_m and disparity_subpixel must be positive");
     const json k = j.contains("intrinsics") ? j["intrinsics"] : json();
     if (!k.is_object()) throw InputError(fname, "missing object \"intrinsics\"");
     // NaN is not valid JSON; a null there (as some writers emit for NaN) reads as NaN and fails below.

@@ -29,7 +29,10 @@ nlohmann::json sequence_json(const SequenceInfo& info) {
             {"cy", info.intrinsics.cy}}},
           {"frames", info.frames},
           {"background_frames", info.background_frames},
-          {"sensor", info.sensor}};
+          {"sensor", info.sensor},
+          // Structured-light geometry: quantization steps and shadow widths derive from these.
+          {"baseline_m", info.baseline_m},
+          {"disparity_subpixel", info.disparity_subpixel}};
 }
 
 SequenceWriter::SequenceWriter(const fs::path& out, SequenceInfo info, bool force)
