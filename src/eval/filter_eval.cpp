@@ -31,8 +31,10 @@ struct MethodAcc {
   double ms = 0;
   int frames = 0;
   long region_px = 0, region_valid = 0;
-  long edge_compared = 0, edge_flying = 0;
+  long edge_compared = 0, edge_flying = 0, edge_band = 0;
   double edge_ss = 0;
+  long common_compared = 0;
+  double common_ss = 0;
   bool edge_applies = false;
   std::string error;  // an internal failure of the method (it is then skipped, and reported)
   json last_fit;
@@ -280,9 +282,13 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
         const EdgeStats es = edge_stats(gt->depth, out.depth, sc, K.fx, o.edge);
         if (es.band_pixels > 0) {
           a.edge_applies = true;
+          a.edge_band += es.band_pixels;
           a.edge_compared += es.compared;
           a.edge_flying += es.flying;
           a.edge_ss += es.edge_rmse_mm * es.edge_rmse_mm * es.compared;
+          const EdgeStats ec = edge_stats(gt->depth, out.depth, sc, K.fx, o.edge, &raw.depth);
+          a.common_compared += ec.compared;
+          a.common_ss += ec.edge_rmse_mm * ec.edge_rmse_mm * ec.compared;
         }
       }
       if (fi == o.first_frame) a.first_depth = out.depth.clone();
@@ -307,6 +313,14 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
                             "gt_within_half_step"})
         m[k] = nullptr;
     }
+    // Edge band on the raw input's valid pixels only (same pixels for every method), and the
+    // fraction of the band each method leaves with a measurement.
+    m["edge_rmse_common_mm"] = a.edge_applies && a.common_compared
+                                   ? json(std::sqrt(a.common_ss / a.common_compared))
+                                   : json(nullptr);
+    m["edge_valid_fraction"] = a.edge_applies && a.edge_band
+                                   ? json(double(a.edge_compared) / a.edge_band)
+                                   : json(nullptr);
     m["flying_fraction"] = a.edge_applies && a.edge_compared
                                ? json(double(a.edge_flying) / a.edge_compared)
                                : json(nullptr);
@@ -392,13 +406,14 @@ json evaluate_filters(io::SequenceReader& seq, const MethodFactory& make,
   {
     std::string csv =
         "method,rmse_mm,mae_mm,p95_mm,rmse_steps,within_half_step,valid_fraction,edge_rmse_mm,"
-        "gt_rmse_mm,flying_fraction,ms_per_frame\n";
+        "gt_rmse_mm,flying_fraction,edge_rmse_common_mm,edge_valid_fraction,ms_per_frame\n";
     auto num = [](const json& v) { return v.is_number() ? fmt(v.get<double>()) : std::string(); };
     for (auto& [name, m] : methods.items())
       csv += name + "," + num(m["rmse_mm"]) + "," + num(m["mae_mm"]) + "," + num(m["p95_mm"]) +
              "," + num(m["rmse_steps"]) + "," + num(m["within_half_step"]) + "," +
              num(m["valid_fraction"]) + "," + num(m["edge_rmse_mm"]) + "," + num(m["gt_rmse_mm"]) +
-             "," + num(m["flying_fraction"]) + "," + num(m["ms_per_frame"]) + "\n";
+             "," + num(m["flying_fraction"]) + "," + num(m["edge_rmse_common_mm"]) + "," +
+             num(m["edge_valid_fraction"]) + "," + num(m["ms_per_frame"]) + "\n";
     write_text(out_dir / "methods.csv", csv);
     figures.push_back("methods.csv");
   }

@@ -102,8 +102,9 @@ Image<std::uint8_t> edge_band(const Image<float>& gt, double fx, const EdgeOptio
 }
 
 EdgeStats edge_stats(const Image<float>& gt, const Image<std::uint16_t>& depth, float scale,
-                     double fx, const EdgeOptions& o) {
-  if (gt.width() != depth.width() || gt.height() != depth.height())
+                     double fx, const EdgeOptions& o, const Image<std::uint16_t>* support) {
+  if (gt.width() != depth.width() || gt.height() != depth.height() ||
+      (support && (support->width() != gt.width() || support->height() != gt.height())))
     throw std::invalid_argument("edge_stats: ground truth and depth sizes differ");
   const Image<std::uint8_t> band = edge_band(gt, fx, o);
   const int w = gt.width(), h = gt.height(), r = o.band_px;
@@ -112,6 +113,7 @@ EdgeStats edge_stats(const Image<float>& gt, const Image<std::uint16_t>& depth, 
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (!band(x, y) || gt(x, y) <= 0) continue;
+      if (support && !(*support)(x, y)) continue;
       ++st.band_pixels;
       if (depth(x, y) == 0) continue;
       ++st.compared;

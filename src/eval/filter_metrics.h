@@ -62,7 +62,10 @@ struct EdgeStats {
 Image<std::uint8_t> edge_band(const Image<float>& gt, double fx, const EdgeOptions& o = {});
 
 // `depth`: filtered depth in `scale` units per metre (0 = no measurement), same size as `gt`.
+// With `support` (e.g. the raw input), only pixels where support != 0 are compared, so methods
+// that fill holes and methods that drop pixels are judged on the same pixels.
 EdgeStats edge_stats(const Image<float>& gt, const Image<std::uint16_t>& depth, float scale,
-                     double fx, const EdgeOptions& o = {});
+                     double fx, const EdgeOptions& o = {},
+                     const Image<std::uint16_t>* support = nullptr);
 
 }  // namespace t3d::eval

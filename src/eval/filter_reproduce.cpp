@@ -450,9 +450,13 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     const double a = metric(c, "msda", "edge_rmse_mm"), b = metric(c, "bilateral-kinfu", "edge_rmse_mm");
     if (std::isfinite(a) && std::isfinite(b))
       add_check(std::string(c) + ": msda edge RMSE <= bilateral-kinfu", a <= b,
-                f2(a) + " vs " + f2(b) + " mm; flying " +
-                    f2(metric(c, "msda", "flying_fraction"), 4) + " vs " +
-                    f2(metric(c, "bilateral-kinfu", "flying_fraction"), 4));
+                f2(a) + " vs " + f2(b) + " mm (on the raw input's valid pixels: " +
+                    f2(metric(c, "msda", "edge_rmse_common_mm")) + " vs " +
+                    f2(metric(c, "bilateral-kinfu", "edge_rmse_common_mm")) +
+                    " mm; band pixels measured " + f2(metric(c, "msda", "edge_valid_fraction"), 3) +
+                    " vs " + f2(metric(c, "bilateral-kinfu", "edge_valid_fraction"), 3) +
+                    "; flying " + f2(metric(c, "msda", "flying_fraction"), 4) + " vs " +
+                    f2(metric(c, "bilateral-kinfu", "flying_fraction"), 4) + ")");
   }
   for (const char* c : {"walls_seq", "tum_office-plane0", "tum_office-plane1"}) {
     const double a = metric(c, "msda", "rmse_mm"), b = metric(c, "bilateral-kinfu", "rmse_mm");

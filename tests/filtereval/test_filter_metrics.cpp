@@ -90,6 +90,28 @@ TEST(EdgeStats, FlyingPixelsOnConstructedStepEdge) {
   EXPECT_NEAR(s.edge_rmse_mm, std::sqrt((500.0 * 500.0 + 1.0) / 8.0), 1e-6);
 }
 
+TEST(EdgeStats, SupportRestrictsComparedPixels) {
+  // Same step edge; the support (raw input) lacks column 10, so the flying pixels there are not
+  // compared: 7 pixels per row remain, only the 1 mm error among them.
+  const int w = 20, h = 10;
+  t3d::Image<float> gt(w, h, 0.f);
+  t3d::Image<std::uint16_t> d(w, h, std::uint16_t(0)), support(w, h, std::uint16_t(1));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      gt(x, y) = x < 10 ? 1.0f : 2.0f;
+      d(x, y) = x < 10 ? 1000 : 2000;
+    }
+  for (int y = 0; y < h; ++y) {
+    d(10, y) = 1500;
+    d(9, y) = 1001;
+    support(10, y) = 0;
+  }
+  const EdgeStats s = edge_stats(gt, d, 1000.f, 580.0, {}, &support);
+  EXPECT_EQ(s.compared, 7 * h);
+  EXPECT_EQ(s.flying, 0);
+  EXPECT_NEAR(s.edge_rmse_mm, std::sqrt(1.0 / 7.0), 1e-9);
+}
+
 TEST(EdgeStats, NoEdgeNoBand) {
   t3d::Image<float> gt(8, 8, 1.0f);
   for (int y = 0; y < 8; ++y) gt(7, y) = 1.001f;  // below the jump threshold
