@@ -10,10 +10,10 @@
 #include "command_registry.h"
 #include "core/errors.h"
 #include "datasets/generator.h"
+#include "eval/synthetic_io.h"
 #include "io/cli_options.h"
 #include "io/image_io.h"
 #include "io/sequence_reader.h"
-#include "io/sequence_writer.h"
 #include "progress.h"
 
 namespace {
@@ -125,23 +125,10 @@ void setup_synth(CLI::App& sub) {
     auto gen = opt->scene == "composite" ? make_composite(o, w->count() || h->count())
                                          : synth::make_generator(opt->scene, o);
     const SequenceInfo& info = gen->info();
-    io::SequenceWriter writer(opt->out, info, opt->force);
     tools::Progress progress("synth " + opt->scene, info.frames);
-    nlohmann::json per_frame = nlohmann::json::array();
-    synth::SynthFrame f;
-    synth::RenderOptions ro;
-    ro.ground_truth = !opt->no_gt;
-    for (int i = 0; i < info.frames; ++i) {
-      gen->render(i, f, ro);
-      writer.write(f.frame, ro.ground_truth ? &f.gt : nullptr);
-      if (!f.pose.is_null()) per_frame.push_back(f.pose);
-      progress.update(i + 1);
-    }
+    eval::write_synthetic_sequence(*gen, opt->out, opt->force, !opt->no_gt,
+                                   [&](int done) { progress.update(done); });
     progress.finish();
-    nlohmann::json meta = gen->meta();
-    meta["frames"] = per_frame;
-    if (ro.ground_truth) writer.set_meta(meta);
-    writer.commit();
     tools::info("wrote " + std::to_string(info.frames) + " frames of '" + opt->scene + "' to " +
                 opt->out);
   });
