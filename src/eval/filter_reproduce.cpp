@@ -357,7 +357,10 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
       << gpu_cell("total_ms", {"msda", "stages"}) << " | 47914 | 9.0480 |\n\n"
       << "Whole filter with upload and download: CPU msda " << f2(timing["cpu"].value("msda_ms", json()), 2)
       << " ms, CPU bilateral-kinfu " << f2(timing["cpu"].value("bilateral-kinfu_ms", json()), 2)
-      << " ms; GPU msda " << gpu_cell("msda_ms", {"msda", "transfers"}) << " ms.\n";
+      << " ms; GPU msda " << [&] {
+           const std::string c = gpu_cell("msda_ms", {"msda", "transfers"});
+           return c.find("not measured") == std::string::npos ? c + " ms" : c;
+         }() << ".\n";
   t32 << "## Table 3.2: bilateral filter vs msda, time per frame (ms)\n\n"
       << "CPU columns: measured by `tele3d eval filter` in this run on " << cpu_name
       << ". GPU columns: " << (gpu_name.empty() ? "not measured on this machine" : gpu_name) << ".\n\n"
