@@ -13,6 +13,12 @@ void validate(const TemporalMattingOptions& o) {
   if (!(o.epsilon >= 0 && o.epsilon <= 1)) throw UsageError("temporal matting: epsilon must be in [0, 1]");
   if (!(o.lambda > 0 && o.lambda <= 1e6)) throw UsageError("temporal matting: lambda must be in (0, 1e6]");
   if (!(o.sigma > 0 && o.sigma <= 100)) throw UsageError("temporal matting: sigma must be in (0, 100]");
+  if (!(o.knn_epsilon >= 0 && o.knn_epsilon <= 1))
+    throw UsageError("temporal matting: knn_epsilon must be in [0, 1]");
+  if (!(o.knn_weight > 0 && o.knn_weight <= 100))
+    throw UsageError("temporal matting: knn_weight must be in (0, 100]");
+  if (!(o.previous_alpha_weight >= 0 && o.previous_alpha_weight <= 1e6))
+    throw UsageError("temporal matting: previous_alpha_weight must be in [0, 1e6]");
   if (o.neighbours < 1 || o.neighbours > 8) throw UsageError("temporal matting: neighbours must be in [1, 8]");
   if (o.search_radius < 1 || o.search_radius > 16)
     throw UsageError("temporal matting: search_radius must be in [1, 16]");
@@ -33,6 +39,7 @@ TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
 void TemporalMatting::reset() {
   solver_ = std::make_unique<BlockMattingSolver>();
   plan_ = {};
+  last_alpha_ = {};
 }
 
 Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFrame& cur,
@@ -75,9 +82,25 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
     f.color[t] = fr[t].color->device() == device ? fr[t].color->cview() : col_d[t].cview();
     f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
   }
+  Image<Rgb8> feat[3];
+  if (opt_.feature_blur)
+    for (int t = 0; t < 3; ++t) {
+      feat[t] = Image<Rgb8>(W, H, device);
+      feature_blur(f.color[t], feat[t].view(), device);
+      f.feature[t] = feat[t].cview();
+    }
+  // The previous call's alpha is the previous frame's when the caller passes one (sequence order).
+  const bool use_prior = (opt_.previous_alpha_weight > 0 || opt_.warm_start) && prev_in.color &&
+                         last_alpha_.width() == W && last_alpha_.height() == H &&
+                         last_alpha_.device() == device;
+  if (use_prior) f.prior = last_alpha_.cview();
   SolveParams sp;
+  sp.prior_weight = opt_.previous_alpha_weight;
   sp.eps = opt_.epsilon;
   sp.lambda = opt_.lambda;
+  sp.eps_knn = opt_.knn_epsilon;
+  sp.knn_weight = opt_.knn_weight;
+  sp.knn_weighting = opt_.knn_weighting;
   sp.knn = opt_.neighbours;
   sp.search_radius = opt_.search_radius;
   sp.max_iter = opt_.max_iter;
@@ -88,6 +111,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   Image<float> alpha = init.to(device);
   solver_->solve(plan_, f, sp, alpha.view(), device);
   synchronize(device);
+  if (opt_.previous_alpha_weight > 0 || opt_.warm_start) last_alpha_ = alpha.clone();
   return alpha;
 }
 

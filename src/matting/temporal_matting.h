@@ -9,10 +9,18 @@
 //  * KNN windows (the thesis): for every unknown pixel of any of the 3 frames, the pixel and its
 //    8 nearest pixels by the 5x5 RGB patch distance, searched in the block's sub-volume within
 //    +-search_radius px and all 3 frames (the thesis: "most similar within a local spatiotemporal
-//    window centred at p"; MK = exp(-d^2/4) is already below 0.1 beyond 3 px); the 9x9 affinity
-//    of their mean and covariance (epsilon/9 as in the 3x3 case), weighted element-wise by
-//    MK(i,j) = exp(-dist3D^2 / (2 sigma^2)), then double-centred so rows sum to zero
-//    (matting_impl.h, weight_window, says why);
+//    window centred at p"; MK = exp(-d^2/4) is already below 0.1 beyond 3 px). Choices where the
+//    thesis is ambiguous (src/matting/README.md has the measurements):
+//     - features: the patches are taken from a 3x3 binomial-smoothed copy of the volume
+//       (feature_blur), so the neighbour sets follow the image structure, not each frame's noise;
+//     - MK: the literal Hadamard product MK o L breaks the colour-line null space (alpha affine in
+//       colour is no longer free), which biases every KNN window (a noise-free two-colour blend:
+//       MAD 14x that of closed-form) and flickers with the neighbour sets. Default
+//       (kColourLineWeights): MK's row of the window's own pixel weights a weighted colour-line
+//       fit (affinity (w w^T) o A, PSD, exact on blends); kHadamardCentred keeps the literal
+//       product, double-centred, for the ablation;
+//     - epsilon of the 9-pixel affinity: knn_epsilon = 1e-7 as in the 3x3 windows (larger values
+//       smooth along the neighbour chains and bias curved edges: measured worse MAD and dtSSD);
 //  * plus (spatial_windows, default on) the 3x3 closed-form windows of every frame that touch an
 //    unknown pixel. Choice: KNN windows alone can leave a cluster of unknowns with no path to a
 //    known pixel (a singular system, alpha undefined); the spatial windows keep every unknown tied
@@ -20,6 +28,14 @@
 // (L3D + lambda D) alpha = lambda beta is solved per block (Jacobi-PCG, both backends), blocks
 // independently and in parallel; the current frame's alpha inside the block is kept.
 // First/last frame of a sequence: the missing neighbour is the current frame replicated.
+// Beyond the thesis (previous_alpha_weight, default 3, 0 = the thesis' method): the colour-line
+// windows explain colour noise as alpha change in every frame (noise along F - B is a valid
+// blend), so the KNN links alone do not average the noise over time (measured: dtSSD equal to
+// per-frame closed-form on a static noisy scene). Each unknown of the current frame is therefore
+// also pulled, with weight previous_alpha_weight * MK, towards the alpha already solved for its
+// nearest KNN neighbour in the previous frame (motion-compensated by the patch match; no pull when
+// no neighbour lies in the previous frame). This halves dtSSD on the static scene at equal MAD.
+// The CG of the current frame starts from the previous alpha (warm_start).
 #include <cstdint>
 #include <memory>
 
@@ -38,6 +54,13 @@ struct TemporalMattingOptions {
   int neighbours = 8;          // KNN neighbours per unknown pixel [1, 8]
   int search_radius = 3;       // KNN search window, px [1, 16]
   bool spatial_windows = true; // add the 3x3 windows (see above)
+  double knn_epsilon = 1e-7;   // epsilon of the KNN windows' affinity [0, 1]
+  double knn_weight = 1.0;     // scale of the KNN windows against the 3x3 windows (0, 100]
+  bool feature_blur = true;    // KNN features from a 3x3 binomial-smoothed volume
+  int knn_weighting = kernels::matting::kColourLineWeights;  // see above
+  double previous_alpha_weight = 3.0;  // pull of each unknown towards the previous frame's solved
+                                       // alpha along its KNN links (beyond the thesis) [0, 1e6]
+  bool warm_start = true;      // CG starts from the previous frame's alpha
   PartitionOptions partition;  // 32x24 at 640x480, split above 100 unknowns
   int margin = 6;              // px of context around each block [0, 32]
   int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
@@ -63,8 +86,8 @@ class TemporalMatting {
   Image<float> process(const MatteFrame& prev, const MatteFrame& cur, const MatteFrame& next,
                        Device device);
 
-  // Forgets nothing but the solver's buffers (process() keeps no history: the caller passes the
-  // three frames); present for the stage interface.
+  // Forgets the previous frame's alpha (used by previous_alpha_weight and warm_start: process()
+  // must then be called in sequence order; a call without `prev` starts a new sequence).
   void reset();
 
   const BlockSolveStats& stats() const { return solver_->stats(); }
@@ -75,6 +98,7 @@ class TemporalMatting {
   TemporalMattingOptions opt_;
   std::unique_ptr<BlockMattingSolver> solver_;
   BlockPlan plan_;
+  Image<float> last_alpha_;  // the previous call's result (on its device)
 };
 
 }  // namespace t3d

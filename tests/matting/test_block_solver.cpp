@@ -59,6 +59,7 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   o.partition.base_height = 45;
   o.max_iter = 5000;
   o.tol = 1e-13;
+  o.feature_blur = false;  // the oracle below builds its windows on the raw colours
   TemporalMatting tm(o);
   Image<Rgb8> c[3];
   Image<std::uint8_t> t[3];

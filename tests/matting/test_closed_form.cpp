@@ -2,7 +2,10 @@
 // colours), with the exact global solve and with the block solver on every device.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "core/errors.h"
 #include "device_test.h"
@@ -60,4 +63,59 @@ TEST(Foreground, RecoversBothColoursOfABlend) {
     EXPECT_NEAR(B.x * 255, 20, 4) << x;
     EXPECT_NEAR(B.z * 255, 220, 4) << x;
   }
+}
+
+TEST(ClosedForm, GlobalSolveMatchesDenseLevinOracle) {
+  // Checks the colour scale (colours / 255), epsilon (1e-7) and the constraint weighting
+  // (lambda 100) end to end. Oracle built naively from Levin et al.'s definition with dense
+  // matrices on a tiny noisy blend: L = sum over all 3x3 windows of the window Laplacian (Eigen
+  // inverse of the window covariance), (L + lambda D) alpha = lambda beta solved densely. The
+  // global solver drops windows of known pixels only, which barely moves the unknowns.
+  const int W = 14, H = 11;
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> u(0, 255);
+  Image<Rgb8> img(W, H, Device::CPU);
+  Image<std::uint8_t> tri(W, H, Device::CPU);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double a = std::min(1.0, std::max(0.0, (x - 4.0) / 5.0));
+      const int n = u(rng) % 41 - 20;
+      auto ch = [&](int f, int b) { return std::uint8_t(std::min(255.0, std::max(0.0, a * f + (1 - a) * b + n))); };
+      img(x, y) = {ch(220, 20), ch(u(rng) % 60 + 40, 120), ch(30, 200)};
+      tri(x, y) = x < 3 ? 0 : (x > 10 ? 255 : 128);
+    }
+  const int N = W * H;
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(N, N);
+  const double eps = 1e-7;
+  for (int cy = 1; cy + 1 < H; ++cy)
+    for (int cx = 1; cx + 1 < W; ++cx) {
+      Eigen::Matrix<double, 9, 3> I;
+      int id[9], k = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx, ++k) {
+          const Rgb8 c = img(cx + dx, cy + dy);
+          I(k, 0) = c.r / 255.0, I(k, 1) = c.g / 255.0, I(k, 2) = c.b / 255.0;
+          id[k] = (cy + dy) * W + cx + dx;
+        }
+      const Eigen::RowVector3d mu = I.colwise().mean();
+      const Eigen::Matrix<double, 9, 3> D = I.rowwise() - mu;
+      const Eigen::Matrix3d S = D.transpose() * D / 9.0 + eps / 9.0 * Eigen::Matrix3d::Identity();
+      const Eigen::Matrix<double, 9, 9> Lw = Eigen::Matrix<double, 9, 9>::Identity() -
+          (Eigen::Matrix<double, 9, 9>::Ones() + D * S.inverse() * D.transpose()) / 9.0;
+      for (int i = 0; i < 9; ++i)
+        for (int j = 0; j < 9; ++j) L(id[i], id[j]) += Lw(i, j);
+    }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
+  for (int p = 0; p < N; ++p)
+    if (tri.data()[p] != 128) {
+      L(p, p) += 100.0;
+      rhs[p] = tri.data()[p] == 255 ? 100.0 : 0.0;
+    }
+  const Eigen::VectorXd ref = L.ldlt().solve(rhs);
+  const Image<float> a = closed_form_matte(img, tri);
+  double worst = 0;
+  for (int p = 0; p < N; ++p)
+    if (tri.data()[p] == 128)
+      worst = std::max(worst, std::abs(double(a.data()[p]) - std::min(1.0, std::max(0.0, ref[p]))));
+  EXPECT_LT(worst, 2e-3);
 }

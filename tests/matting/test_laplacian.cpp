@@ -107,3 +107,30 @@ TEST(MattingLaplacian, KnnFindsIdenticalPatchInOtherFrame) {
   EXPECT_EQ(idx[1], 0 * 320 + 8 * 20 + 10);
   EXPECT_EQ(idx[2], 2 * 320 + 8 * 20 + 10);
 }
+
+TEST(MattingLaplacian, WeightedWindowIsTheWeightedColourLineFit) {
+  // Oracle: the quadratic form of min_{a,b} sum_i w_i (alpha_i - a^T I_i - b)^2 + eps |a|^2,
+  // eliminated with dense Eigen: L = W - W X (X^T W X + E)^-1 X^T W, X = [I 1], E = diag(eps,
+  // eps, eps, 0). Independent of window_laplacian's mean/covariance/adjugate route.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  float col[kWin][3];
+  double w[kWin];
+  Eigen::Matrix<double, 9, 4> X;
+  Eigen::Matrix<double, 9, 9> Wd = Eigen::Matrix<double, 9, 9>::Zero();
+  for (int i = 0; i < kWin; ++i) {
+    for (int c = 0; c < 3; ++c) X(i, c) = col[i][c] = u(rng);
+    X(i, 3) = 1.0;
+    Wd(i, i) = w[i] = 0.2 + u(rng);
+  }
+  for (double eps : {1e-7, 1e-3, 1e-1}) {
+    double coef[kWinCoef];
+    window_laplacian(col, kWin, eps, coef, w);
+    Eigen::Matrix4d E = Eigen::Matrix4d::Zero();
+    E(0, 0) = E(1, 1) = E(2, 2) = eps;
+    const Eigen::Matrix<double, 9, 9> ref =
+        Wd - Wd * X * (X.transpose() * Wd * X + E).inverse() * X.transpose() * Wd;
+    for (int i = 0; i < kWin; ++i)
+      for (int j = 0; j < kWin; ++j) EXPECT_NEAR(coef[tri_index(i, j)], ref(i, j), 1e-7) << eps;
+  }
+}

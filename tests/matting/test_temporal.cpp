@@ -21,21 +21,34 @@ TEST_P(Temporal, StaticStackOfTwoColourBlendIsExact) {
   const Image<std::uint8_t> t = on_device(s.trimap);
   TemporalMatting tm;
   const Image<float> a = tm.process({&c, &t}, {&c, &t}, {&c, &t}, device()).to(Device::CPU);
-  // 8-bit colours are off the colour line by up to half a level; the 9-pixel KNN windows fit
-  // that slightly more than 3x3 windows (measured 0.038 max).
-  EXPECT_LT(test::max_abs_diff_unknown(a, s.alpha, s.trimap), 0.05f);
+  // 8-bit colours are off the colour line by up to half a level (closed-form's bound: 0.03).
+  EXPECT_LT(test::max_abs_diff_unknown(a, s.alpha, s.trimap), 0.03f);
+  // The literal Hadamard weighting (kept for the ablation) is biased on the same blend (measured
+  // mean error 14x larger).
+  TemporalMattingOptions h;
+  h.knn_weighting = kernels::matting::kHadamardCentred;
+  TemporalMatting th(h);
+  const Image<float> ah = th.process({&c, &t}, {&c, &t}, {&c, &t}, device()).to(Device::CPU);
+  auto mean_err = [&](const Image<float>& x) {
+    double e = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (s.trimap.data()[i] == 128) e += std::abs(x.data()[i] - s.alpha.data()[i]), ++n;
+    return e / n;
+  };
+  EXPECT_GT(mean_err(ah), 3 * mean_err(a));
   // First frame (no previous one) replicates the current frame: the same answer.
   const Image<float> a0 = tm.process({}, {&c, &t}, {&c, &t}, device()).to(Device::CPU);
   EXPECT_LT(test::max_abs_diff_unknown(a, a0, s.trimap), 1e-6f);
 }
 
-// DISABLED: fails as implemented. Measured on this case: temporal dtSSD 0.16 vs per-frame
-// closed-form 0.046 (noise sigma 6). The KNN neighbour sets change with the noise of each frame
-// (a discrete choice), which adds flicker; see the report. Kept so the property stays visible.
-TEST_P(Temporal, DISABLED_LowerFlickerThanPerFrameClosedForm) {
-  // A static scene with independent colour noise per frame: the ground truth does not change,
-  // so dtSSD measures the flicker each method adds.
-  const int n = 5;
+// A static scene with independent colour noise per frame: the ground truth does not change, so
+// dtSSD measures the flicker each method adds. Default options: at most 0.7x closed-form's dtSSD
+// (the target) and no higher unknown-band MAD; the thesis' method alone (no previous-alpha
+// pull) at least does not flicker more than closed-form (it did 3.2x with the literal MK weighting
+// on raw-noise features).
+TEST_P(Temporal, LowerFlickerThanPerFrameClosedForm) {
+  const int n = 6;
   std::vector<test::SyntheticMatte> f;
   for (int i = 0; i < n; ++i) f.push_back(test::soft_disk(96, 72, 22.f, 4.f, 4.f, 6.f, 100 + i));
   std::vector<Image<Rgb8>> c;
@@ -45,15 +58,27 @@ TEST_P(Temporal, DISABLED_LowerFlickerThanPerFrameClosedForm) {
     t.push_back(on_device(s.trimap));
   }
   TemporalMatting tm;
+  TemporalMattingOptions thesis_only;
+  thesis_only.previous_alpha_weight = 0;
+  TemporalMatting tm0(thesis_only);
   ClosedFormOptions cf;
   cf.solver = ClosedFormSolver::Blocks;
-  std::vector<Image<float>> at, ac;
+  std::vector<Image<float>> at, at0, ac;
   for (int i = 0; i < n; ++i) {
     const MatteFrame prev = i > 0 ? MatteFrame{&c[i - 1], &t[i - 1]} : MatteFrame{};
     const MatteFrame next = i + 1 < n ? MatteFrame{&c[i + 1], &t[i + 1]} : MatteFrame{};
     at.push_back(tm.process(prev, {&c[i], &t[i]}, next, device()).to(Device::CPU));
+    at0.push_back(tm0.process(prev, {&c[i], &t[i]}, next, device()).to(Device::CPU));
     ac.push_back(closed_form_matte(c[i], t[i], cf, device()).to(Device::CPU));
   }
+  auto mad = [&](const std::vector<Image<float>>& a) {
+    double acc = 0;
+    int cnt = 0;
+    for (int i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < a[i].size(); ++k)
+        if (f[i].trimap.data()[k] == 128) acc += std::abs(a[i].data()[k] - f[i].alpha.data()[k]), ++cnt;
+    return acc / cnt;
+  };
   auto dtssd = [&](const std::vector<Image<float>>& a) {
     double acc = 0;
     for (int i = 1; i < n; ++i) {
@@ -66,9 +91,12 @@ TEST_P(Temporal, DISABLED_LowerFlickerThanPerFrameClosedForm) {
     }
     return acc / (n - 1);
   };
-  const double dt_t = dtssd(at), dt_c = dtssd(ac);
-  std::printf("dtSSD temporal %.4f closed-form %.4f\n", dt_t, dt_c);
-  EXPECT_LT(dt_t, 0.9 * dt_c);
+  const double dt_t = dtssd(at), dt_0 = dtssd(at0), dt_c = dtssd(ac);
+  std::printf("dtSSD temporal %.4f thesis-only %.4f closed-form %.4f; MAD %.5f %.5f %.5f\n", dt_t,
+              dt_0, dt_c, mad(at), mad(at0), mad(ac));
+  EXPECT_LT(dt_t, 0.7 * dt_c);
+  EXPECT_LE(dt_0, 1.05 * dt_c);
+  EXPECT_LE(mad(at), mad(ac) * 1.05 + 1e-5);
 }
 
 TEST_P(Temporal, NoSeamsAtBlockBorders) {

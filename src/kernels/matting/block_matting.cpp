@@ -14,6 +14,12 @@ BlockMattingSolver::~BlockMattingSolver() {
 #endif
 }
 
+void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device) {
+  if (in.width != out.width || in.height != out.height)
+    throw std::invalid_argument("feature_blur: input and output sizes differ");
+  T3D_DISPATCH(device, feature_blur, in, out);
+}
+
 void fill_mk_table(kernels::matting::SolveParams& params, double sigma) {
   if (!(sigma > 0)) throw std::invalid_argument("matting: kernel sigma must be positive");
   for (int d2 = 0; d2 < kernels::matting::kMkTable; ++d2)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel_for_cpu.h"
 #include "kernels/matting/block_matting.h"
 #include "kernels/matting/block_cg_impl.h"
 
@@ -11,16 +12,20 @@ namespace t3d::cpu {
 
 using namespace kernels::matting;
 
+void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
+  parallel_for_2d_cpu(out.width, out.height, FeatureBlur{in, out});
+}
+
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
   const int nw = int(plan.windows.size());
   std::vector<int> idx(std::size_t(nw) * kWin);
-  std::vector<double> coef(std::size_t(nw) * kWinCoef);
+  std::vector<double> coef(std::size_t(nw) * kWinCoef), prior(std::size_t(nw) * 2);
 #pragma omp parallel for schedule(dynamic, 64)
   for (int w = 0; w < nw; ++w) {
     const WindowDesc& wd = plan.windows[w];
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin],
-                 &coef[std::size_t(w) * kWinCoef]);
+                 &coef[std::size_t(w) * kWinCoef], &prior[std::size_t(w) * 2]);
   }
   x.assign(plan.num_vars, 0.0);
   std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
@@ -34,6 +39,13 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     const int n = frames.count * blk.ew * blk.eh;
     const int o = blk.var_offset;
     for (int i = 0; i < n; ++i) variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
+    for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
+      const double pw = prior[std::size_t(w) * 2];
+      if (pw == 0) continue;
+      const int v = idx[std::size_t(w) * kWin];
+      d[v] += pw;
+      b[v] += prior[std::size_t(w) * 2 + 1];
+    }
     // Jacobi preconditioner: D + diag(L).
     for (int i = 0; i < n; ++i) dinv[o + i] = d[o + i];
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)

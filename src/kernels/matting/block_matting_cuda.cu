@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/cuda_check.h"
+#include "core/parallel_for_cuda.cuh"
 #include "kernels/matting/block_cg_impl.h"
 #include "kernels/matting/block_matting.h"
 
@@ -41,12 +42,13 @@ struct DevBuf {
 constexpr int kThreads = 256;
 
 __global__ void build_windows_kernel(const WindowDesc* windows, int nw, const BlockDesc* blocks,
-                                     Frames frames, SolveParams params, int* idx, double* coef) {
+                                     Frames frames, SolveParams params, int* idx, double* coef,
+                                     double* prior) {
   const int w = blockIdx.x * blockDim.x + threadIdx.x;
   if (w >= nw) return;
   const WindowDesc wd = windows[w];
   build_window(wd, blocks[wd.block], frames, params, idx + std::size_t(w) * kWin,
-               coef + std::size_t(w) * kWinCoef);
+               coef + std::size_t(w) * kWinCoef, prior + std::size_t(w) * 2);
 }
 
 __device__ double block_sum(double v, double* sh) {
@@ -77,7 +79,8 @@ __device__ void block_matvec(const BlockDesc& blk, int n, const int* idx, const 
 }
 
 __global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams params,
-                          const int* idx, const double* coef, Vecs v, ImageView<float> alpha,
+                          const int* idx, const double* coef, const double* prior, Vecs v,
+                          ImageView<float> alpha,
                           int* iters, double* residuals) {
   __shared__ double sh[kThreads];
   const BlockDesc blk = blocks[blockIdx.x];
@@ -85,8 +88,17 @@ __global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams pa
   const int o = blk.var_offset;
   for (int i = threadIdx.x; i < n; i += blockDim.x) {
     variable_constraint(blk, frames, params, i, v.d + o + i, v.b + o + i, v.x + o + i);
-    v.dinv[o + i] = v.d[o + i];
   }
+  __syncthreads();
+  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x) {
+    const double pw = prior[std::size_t(w) * 2];
+    if (pw == 0) continue;
+    const int k = idx[std::size_t(w) * kWin];
+    atomicAdd(v.d + k, pw);
+    atomicAdd(v.b + k, prior[std::size_t(w) * 2 + 1]);
+  }
+  __syncthreads();
+  for (int i = threadIdx.x; i < n; i += blockDim.x) v.dinv[o + i] = v.d[o + i];
   __syncthreads();
   for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x)
     for (int i = 0; i < kWin; ++i) {
@@ -147,6 +159,7 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<WindowDesc> windows;
   DevBuf<int> idx;
   DevBuf<double> coef;
+  DevBuf<double> prior;
   DevBuf<double> vecs;
   DevBuf<int> iters;
   DevBuf<double> residuals;
@@ -154,6 +167,10 @@ struct BlockMattingSolver::CudaWorkspace {
 };
 
 namespace cuda {
+
+void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
+  parallel_for_2d_cuda(out.width, out.height, FeatureBlur{in, out});
+}
 
 BlockMattingSolver::CudaWorkspace* make_workspace() { return new BlockMattingSolver::CudaWorkspace; }
 void destroy_workspace(BlockMattingSolver::CudaWorkspace* ws) { delete ws; }
@@ -177,18 +194,20 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   ws.windows.upload(plan.windows);
   ws.idx.reserve(std::size_t(nw) * kWin);
   ws.coef.reserve(std::size_t(nw) * kWinCoef);
+  ws.prior.reserve(std::size_t(nw) * 2);
   ws.vecs.reserve(nv * 8);
   ws.iters.reserve(nb);
   ws.residuals.reserve(nb);
   if (nw > 0) {
     build_windows_kernel<<<(nw + 127) / 128, 128>>>(ws.windows.ptr, nw, ws.blocks.ptr, frames,
-                                                    params, ws.idx.ptr, ws.coef.ptr);
+                                                    params, ws.idx.ptr, ws.coef.ptr, ws.prior.ptr);
     T3D_CUDA_CHECK(cudaGetLastError());
   }
   double* base = ws.vecs.ptr;
   const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv,
                base + 4 * nv, base + 5 * nv, base + 6 * nv, base + 7 * nv};
-  cg_kernel<<<nb, kThreads>>>(ws.blocks.ptr, frames, params, ws.idx.ptr, ws.coef.ptr, v, alpha,
+  cg_kernel<<<nb, kThreads>>>(ws.blocks.ptr, frames, params, ws.idx.ptr, ws.coef.ptr,
+                              ws.prior.ptr, v, alpha,
                               ws.iters.ptr, ws.residuals.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   std::vector<int> it(nb);

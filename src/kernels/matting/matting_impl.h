@@ -32,15 +32,27 @@ T3D_HD inline int tri_index(int i, int j) {
   return i * kWin - i * (i - 1) / 2 + (j - i);
 }
 
-// The n x n window Laplacian (n <= 9) of colours col[i] (in [0,1]), written to the upper triangle
-// `coef` (kWinCoef entries, entries for indices >= n left zero).
-T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, double* coef) {
+// The n x n window Laplacian (n <= 9) of colours col[i] (in [0,1]) with pixel weights w[i]
+// (null: all 1), written to the upper triangle `coef` (kWinCoef entries, entries for indices >= n
+// left zero). It is the quadratic form of the weighted colour-line fit
+//   min_{a,b} sum_i w_i (alpha_i - a^T I_i - b)^2 + eps |a|^2,
+// i.e. with W = sum w, weighted mean mu and covariance S (normalised by W), d_i = I_i - mu:
+//   L(i,j) = w_i delta_ij - w_i w_j (1 + d_i^T (S + eps/W Id)^-1 d_j) / W.
+// With unit weights this is Levin et al.'s window Laplacian exactly; for any weights it is PSD and
+// alpha affine in colour costs nothing when eps = 0 (the colour-line model).
+T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, double* coef,
+                                    const double* w = nullptr) {
   for (int k = 0; k < kWinCoef; ++k) coef[k] = 0.0;
   if (n <= 0) return;
+  double wt[kWin], sw = 0;
+  for (int i = 0; i < n; ++i) {
+    wt[i] = w ? w[i] : 1.0;
+    sw += wt[i];
+  }
   double mu[3] = {0, 0, 0};
   for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) mu[c] += col[i][c];
-  for (int c = 0; c < 3; ++c) mu[c] /= n;
+    for (int c = 0; c < 3; ++c) mu[c] += wt[i] * col[i][c];
+  for (int c = 0; c < 3; ++c) mu[c] /= sw;
   double d[kWin][3];
   for (int i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) d[i][c] = col[i][c] - mu[c];
@@ -48,10 +60,10 @@ T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, do
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
       double acc = 0;
-      for (int i = 0; i < n; ++i) acc += d[i][a] * d[i][b];
-      s[a][b] = acc / n;
+      for (int i = 0; i < n; ++i) acc += wt[i] * d[i][a] * d[i][b];
+      s[a][b] = acc / sw;
     }
-  for (int a = 0; a < 3; ++a) s[a][a] += eps / n;
+  for (int a = 0; a < 3; ++a) s[a][a] += eps / sw;
   // Inverse of the symmetric 3x3 by its adjugate.
   const double c00 = s[1][1] * s[2][2] - s[1][2] * s[2][1];
   const double c01 = s[0][2] * s[2][1] - s[0][1] * s[2][2];
@@ -69,7 +81,7 @@ T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, do
     for (int a = 0; a < 3; ++a) m[a] = inv[a][0] * d[i][0] + inv[a][1] * d[i][1] + inv[a][2] * d[i][2];
     for (int j = i; j < n; ++j) {
       const double q = m[0] * d[j][0] + m[1] * d[j][1] + m[2] * d[j][2];
-      coef[tri_index(i, j)] = (i == j ? 1.0 : 0.0) - (1.0 + q) / n;
+      coef[tri_index(i, j)] = (i == j ? wt[i] : 0.0) - wt[i] * wt[j] * (1.0 + q) / sw;
     }
   }
 }
@@ -127,6 +139,12 @@ struct BlockDesc {
 
 enum WindowKind : int { kSpatial = 0, kKnn = 1 };
 
+// How MK weights a KNN window (temporal_matting.h says why the default is the colour-line one).
+enum KnnWeighting : int {
+  kColourLineWeights = 0,  // weighted colour-line fit, pixel weights MK(p, q_j)
+  kHadamardCentred = 1,    // P (MK o L) P, P = I - 11^T/n (the literal Hadamard product, centred)
+};
+
 // A window of a block system: a 3x3 spatial window centred at (x, y) of frame t, or the
 // KNN window of the unknown pixel (x, y) of frame t.
 struct WindowDesc {
@@ -135,13 +153,26 @@ struct WindowDesc {
 
 struct Frames {
   ImageView<const Rgb8> color[kMaxFrames];
+  // Colours the KNN patch distance is computed on (null data: `color`). Temporal matting passes a
+  // lightly smoothed copy of the volume so that the neighbour choice follows the image structure
+  // rather than each frame's sensor noise (see temporal_matting.h).
+  ImageView<const Rgb8> feature[kMaxFrames];
   ImageView<const std::uint8_t> trimap[kMaxFrames];
+  // Optional (null data: none): the alpha already solved for frame 0 of the volume (the previous
+  // frame). The CG starts from it (warm start) and, with SolveParams::prior_weight > 0, each
+  // unknown of the current frame is pulled towards the MK-weighted mean of it over the window's
+  // neighbours in the previous frame (build_window's `prior` output; temporal_matting.h says why).
+  ImageView<const float> prior;
   int count;    // 1 (per-frame closed form) or 3 (previous, current, next)
   int current;  // index of the frame whose alpha is kept
 };
 
 struct SolveParams {
-  double eps = 1e-7;
+  double eps = 1e-7;       // epsilon of the 3x3 spatial windows (Levin et al.)
+  double eps_knn = 1e-7;   // epsilon of the KNN windows (see temporal_matting.h)
+  double knn_weight = 1.0; // scale of every KNN window's Laplacian
+  int knn_weighting = kColourLineWeights;
+  double prior_weight = 0.0;  // weight of the previous alpha along the KNN links (see Frames::prior)
   double lambda = 100.0;
   int knn = 8;            // neighbours of the KNN window (window size knn + 1 <= 9)
   int search_radius = 3;  // KNN candidates within +-radius px (and all frames) inside E
@@ -174,7 +205,9 @@ T3D_HD inline std::int32_t patch_distance(ImageView<const Rgb8> a, int ax, int a
 // Laplacian coefficients. Deterministic on both backends (integer KNN distances, fixed scan order,
 // ties to the earlier candidate).
 T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
-                                const SolveParams& p, int* idx, double* coef) {
+                                const SolveParams& p, int* idx, double* coef,
+                                double* prior = nullptr) {
+  if (prior) prior[0] = prior[1] = 0.0;
   int px[kWin], py[kWin], pt[kWin];
   int n = 0;
   if (w.kind == kSpatial) {
@@ -201,7 +234,9 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           if (t == w.t && x == w.x && y == w.y) continue;
-          const std::int32_t dist = patch_distance(f.color[w.t], w.x, w.y, f.color[t], x, y);
+          const ImageView<const Rgb8> fa = f.feature[w.t].data ? f.feature[w.t] : f.color[w.t];
+          const ImageView<const Rgb8> fb = f.feature[t].data ? f.feature[t] : f.color[t];
+          const std::int32_t dist = patch_distance(fa, w.x, w.y, fb, x, y);
           if (cnt == k && dist >= best[k - 1]) continue;
           int pos = cnt < k ? cnt : k - 1;  // insertion (stable: equal distances stay earlier)
           while (pos > 0 && best[pos - 1] > dist) {
@@ -226,8 +261,33 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
     col[i][1] = to_unit(c.g);
     col[i][2] = to_unit(c.b);
   }
-  window_laplacian(col, n, p.eps, coef);
-  if (w.kind == kKnn) {
+  if (w.kind == kSpatial) {
+    window_laplacian(col, n, p.eps, coef);
+  } else if (p.knn_weighting == kColourLineWeights) {
+    // MK's row of the window's own pixel as the weights of a weighted colour-line fit: the
+    // affinity becomes (w w^T) o A, the Hadamard product with a rank-one kernel matrix, and a
+    // blend of two colours stays exact (see window_laplacian).
+    double wt[kWin];
+    for (int i = 0; i < n; ++i) {
+      const int dx = px[i] - px[0], dy = py[i] - py[0], dt = pt[i] - pt[0];
+      const int d2 = dx * dx + dy * dy + dt * dt;
+      wt[i] = d2 < kMkTable ? double(p.mk[d2]) : 0.0;
+    }
+    window_laplacian(col, n, p.eps_knn, coef, wt);
+    // Temporal prior of the window's own pixel (current frame only): its nearest neighbour (by
+    // feature) in the previous frame, if any, with weight prior_weight * MK; target the alpha
+    // solved there (prior[0] = weight, prior[1] = weight * target, added to D and to the
+    // right-hand side). The nearest one only: a mean over several neighbours is biased wherever
+    // their alphas differ (a curved edge), which is flicker of its own.
+    if (prior && p.prior_weight > 0 && f.prior.data && f.count == 3 && w.t == f.current)
+      for (int i = 1; i < n; ++i)
+        if (pt[i] == 0) {
+          prior[0] = p.prior_weight * wt[i];
+          prior[1] = p.prior_weight * wt[i] * double(f.prior(px[i], py[i]));
+          break;
+        }
+  } else {
+    window_laplacian(col, n, p.eps_knn, coef);
     float mk[kWin * kWin];
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -237,8 +297,30 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
       }
     weight_window(mk, n, coef);
   }
+  if (w.kind == kKnn && p.knn_weight != 1.0)
+    for (int k = 0; k < kWinCoef; ++k) coef[k] *= p.knn_weight;
   for (int i = 0; i < kWin; ++i) idx[i] = i < n ? var_index(b, pt[i], px[i], py[i]) : -1;
 }
+
+// 3x3 binomial blur ([1 2 1]^T [1 2 1] / 16, rounded, borders clamped) of the colours the KNN
+// features are built from; integer arithmetic, so both backends agree bit for bit.
+struct FeatureBlur {
+  ImageView<const Rgb8> in;
+  ImageView<Rgb8> out;
+  T3D_HD void operator()(int x, int y) const {
+    int acc[3] = {0, 0, 0};
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int w = (dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1);
+        const Rgb8 c = in(clamp_value(x + dx, 0, in.width - 1), clamp_value(y + dy, 0, in.height - 1));
+        acc[0] += w * c.r;
+        acc[1] += w * c.g;
+        acc[2] += w * c.b;
+      }
+    out(x, y) = Rgb8{std::uint8_t((acc[0] + 8) >> 4), std::uint8_t((acc[1] + 8) >> 4),
+                     std::uint8_t((acc[2] + 8) >> 4)};
+  }
+};
 
 // Constraint of a variable: lambda on known pixels (D), right-hand side lambda * beta.
 T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, const SolveParams& p,
@@ -249,10 +331,15 @@ T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, cons
   const int y = b.ey + r / b.ew, x = b.ex + r % b.ew;
   const std::uint8_t tri = f.trimap[t](x, y);
   const double beta = tri == 255 ? 1.0 : 0.0;
-  const bool known = !is_unknown(tri);
-  *d = known ? p.lambda : 0.0;
-  *rhs = known ? p.lambda * beta : 0.0;
-  *x0 = known ? beta : 0.5;
+  if (is_unknown(tri)) {
+    *d = 0.0;
+    *rhs = 0.0;
+    *x0 = f.prior.data != nullptr && f.count == 3 ? double(f.prior(x, y)) : 0.5;
+    return;
+  }
+  *d = p.lambda;
+  *rhs = p.lambda * beta;
+  *x0 = beta;
 }
 
 }  // namespace t3d::kernels::matting
