@@ -19,6 +19,18 @@ void BM_msda_cpu(benchmark::State& state) {
   depth::MsdaFilter f({}, Device::CPU);
   for (auto _ : state) f.process(in, out);
 }
+// Per stage on the CPU (stage 1 includes its integral image, stage 2 the DoG and tensor integral).
+void BM_msda_cpu_stage(benchmark::State& state) {
+  const auto in = bench::depth_scene_640x480();
+  Image<std::uint16_t> out(640, 480, Device::CPU);
+  depth::MsdaPipeline p({}, Device::CPU);
+  p.run(in.view(), out.view(), 1000.f);
+  for (auto _ : state) {
+    if (state.range(0) == 1) p.multiscale(in.view(), 1000.f);
+    if (state.range(0) == 2) p.direction(in.view());
+    if (state.range(0) == 3) p.filter(in.view(), out.view(), 1000.f);
+  }
+}
 void BM_bilateral_kinfu_cpu(benchmark::State& state) {
   Frame in, out;
   in.depth = bench::depth_scene_640x480();
@@ -36,6 +48,7 @@ void BM_opencv_bilateral_d11(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_msda_cpu)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_msda_cpu_stage)->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_bilateral_kinfu_cpu)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_opencv_bilateral_d11)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace

@@ -1,6 +1,8 @@
 #include "baselines/filter_methods.h"
 
 #include "baselines/filter_opencv.h"
+#include <algorithm>
+
 #include "core/errors.h"
 
 namespace t3d::baselines {
@@ -30,11 +32,29 @@ const depth::FilterMethod& filter_method(const std::string& name) {
   throw UsageError("unknown filter method '" + name + "' (known: " + known + ")");
 }
 
+std::string split_method_alias(const std::string& name, ParamMap* params) {
+  const auto colon = name.find(':');
+  if (colon == std::string::npos) return name;
+  std::size_t pos = colon + 1;
+  while (pos <= name.size()) {
+    const auto next = std::min(name.find(':', pos), name.size());
+    const std::string kv = name.substr(pos, next - pos);
+    if (kv.empty() || kv.find('=') == std::string::npos || kv.front() == '=')
+      throw UsageError("method alias '" + name + "': expected method:key=value[:key=value...]");
+    if (params) depth::add_param(*params, kv);
+    pos = next + 1;
+  }
+  return name.substr(0, colon);
+}
+
 std::unique_ptr<DepthFilter> make_filter(const std::string& name, const ParamMap& params,
                                          Device backend) {
-  const auto& m = filter_method(name);
+  ParamMap merged;
+  const std::string base = split_method_alias(name, &merged);
+  for (const auto& [k, v] : params) merged[k] = v;
+  const auto& m = filter_method(base);
   if (backend == Device::CUDA && m.has_cuda) require_device(backend);
-  return m.make(params, m.has_cuda ? backend : Device::CPU);
+  return m.make(merged, m.has_cuda ? backend : Device::CPU);
 }
 
 }  // namespace t3d::baselines

@@ -33,7 +33,11 @@ std::vector<std::string> filter_method_names();
 // Throws UsageError for an unknown name (listing the known ones).
 const depth::FilterMethod& filter_method(const std::string& name);
 // A new filter; UsageError (exit code 2) for an unknown method or a bad or unknown parameter.
+// `name` may carry parameters as an alias, "method:k=v:k=v" (e.g. "msda:direction=0:multiscale=0",
+// for ablations in a --methods list); `params` override the alias' values.
 std::unique_ptr<DepthFilter> make_filter(const std::string& name, const ParamMap& params,
                                          Device backend);
+// Split "method:k=v:k=v" into the method name and its parameters (UsageError if malformed).
+std::string split_method_alias(const std::string& name, ParamMap* params);
 
 }  // namespace t3d::baselines

@@ -101,6 +101,12 @@ MsdaPipeline::MsdaPipeline(const MsdaOptions& options, Device device)
   Image<kernels::Tap> t(int(taps.size()), 1, Device::CPU);
   for (std::size_t i = 0; i < taps.size(); ++i) t.data()[i] = taps[i];
   taps_ = t.to(device);
+  const auto fe = make_direction_tables(taps, opt_.direction, opt_.sigma_e, fp_);
+  {
+    Image<float> f(int(fe.size()), 1, Device::CPU);
+    std::copy(fe.begin(), fe.end(), f.data());
+    fe_ = f.to(device);
+  }
 }
 
 void MsdaPipeline::ensure(int w, int h) {
@@ -151,6 +157,7 @@ void MsdaPipeline::filter(ImageView<const std::uint16_t> depth, ImageView<std::u
   p.slope = opt_.slope;
   p.max_side = std::max(opt_.scales.back(), opt_.min_window);
   p.gauss = gauss_.data();
+  p.fe = fe_.data();
   msda_filter(depth, scale_.cview(), labels_.cview(), center_.cview(), e1_.cview(),
               grad_.cview(), out, p, device_);
 }

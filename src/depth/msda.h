@@ -66,6 +66,7 @@ class MsdaPipeline {
   int gr_ = 2;
   Image<float> gauss_, g_, dg_;
   Image<kernels::Tap> taps_;
+  Image<float> fe_;  // f_e per tap and e1 bin (make_direction_tables)
   kernels::MsdaFilterParams fp_{};
   Image<kernels::Moments> moments_;
   Image<kernels::Tensor3> tensor_, tensor_ii_;

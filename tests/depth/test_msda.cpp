@@ -162,3 +162,57 @@ TEST(MsdaParity, CpuEqualsCuda) {
       }
   }
 }
+
+// Stage 3 against the thesis' formulas written directly (exp per tap, f_e from the exact e1
+// instead of its 64 angle bins, f_d without a table), on the stage-1/2 maps of the pipeline,
+// dense windows: the tabulated kernel may differ only by rounding (at most 1 mm, rarely).
+TEST_P(Msda, FilterMatchesDirectFormula) {
+  auto z = [](int x, int y) { return 1700.0 + 1.2 * x - 0.5 * y + (x > 70 ? 200.0 : 0.0); };
+  auto raw = test::render(W, H, z, 3.0, 11);
+  for (int i = 0; i < 30; ++i) raw((i * 41) % W, (i * 29) % H) = 0;
+  for (int dir : {1, 2}) {
+    MsdaOptions o;
+    o.taps = 0;
+    o.direction = dir;
+    MsdaPipeline pipe(o, device());
+    const auto out = run_msda(raw, device(), o, &pipe);
+    const auto S = pipe.scale().to(Device::CPU), L = pipe.labels().to(Device::CPU);
+    const auto C = pipe.center().to(Device::CPU);
+    const auto E = pipe.e1().to(Device::CPU), G = pipe.gradient().to(Device::CPU);
+    const double sin_e = std::sin(30.0 * M_PI / 180.0);
+    int exact = 0, total = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const int lab = L(x, y);
+        if (lab == 0 || S(x, y) == 0) {
+          ASSERT_EQ(out(x, y), 0);
+          continue;
+        }
+        const int r = std::max<int>(S(x, y), 5) / 2;
+        const double c = C(x, y), sigma = 9.0 * (c / 1000.0) * (c / 1000.0);
+        const Vec2f e = E(x, y), g = G(x, y);
+        double sum = 0, ws = 0;
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx) {
+            const int qx = x + dx, qy = y + dy;
+            if (qx < 0 || qy < 0 || qx >= W || qy >= H || raw(qx, qy) == 0) continue;
+            if (dx == 0 && dy == 0 && (lab == 1 || lab == 4)) continue;
+            const double val = raw(qx, qy) - (g.x * dx + g.y * dy);
+            double w = std::exp(-0.5 * std::pow((val - c) / sigma, 2));
+            if ((e.x != 0 || e.y != 0) && (dx != 0 || dy != 0)) {
+              const double len = std::hypot(dx, dy), ux = dx / len, uy = dy / len;
+              const double c1 = std::abs(ux * e.x + uy * e.y), c2 = std::abs(uy * e.x - ux * e.y);
+              const double m = dir == 1 ? std::min(c1, c2) : c2;
+              w *= std::exp(-0.5 * std::pow(m / sin_e, 2));
+            }
+            sum += val * w;
+            ws += w;
+          }
+        const double ref = ws > 0 ? std::nearbyint(sum / ws) : (lab == 1 ? std::nearbyint(c) : 0);
+        ASSERT_LE(std::abs(out(x, y) - ref), 1.0) << x << "," << y << " direction " << dir;
+        exact += out(x, y) == ref;
+        ++total;
+      }
+    EXPECT_GT(exact, 0.95 * total) << "direction " << dir;
+  }
+}

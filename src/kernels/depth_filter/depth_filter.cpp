@@ -1,5 +1,6 @@
 #include "kernels/depth_filter/depth_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,7 @@ void integral_size(const A& a, const B& ii, const char* what) {
 void make_gauss_table(float* table) {
   for (int k = 0; k < kernels::kGaussSize; ++k) {
     const double t = double(k) / kernels::kGaussPerUnit;
-    table[k] = float(std::exp(-0.5 * t * t));
+    table[k] = k == kernels::kGaussSize - 1 ? 0.f : float(std::exp(-0.5 * t * t));
   }
 }
 
@@ -32,8 +33,7 @@ std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* co
   std::vector<kernels::Tap> taps;
   for (int s = 0; s <= kernels::kMaxSide + 1; ++s) begin[s] = count[s] = 0;
   auto push = [&](int dx, int dy) {
-    const double len = std::sqrt(double(dx) * dx + double(dy) * dy);
-    taps.push_back({dx, dy, len > 0 ? float(dx / len) : 0.f, len > 0 ? float(dy / len) : 0.f});
+    taps.push_back({dx, dy, float(dx), float(dy)});
   };
   for (int side = 1; side <= kernels::kMaxSide; side += 2) {
     const int r = side / 2;
@@ -73,6 +73,52 @@ std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* co
     count[side] = int(taps.size()) - begin[side];
   }
   return taps;
+}
+
+std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, int direction,
+                                         double sigma_e_deg, kernels::MsdaFilterParams& p) {
+  const int B = kernels::kDirBins;
+  for (int k = 0; k < B; ++k) {
+    p.bin_cos[k] = float(std::cos(k * M_PI / B));
+    p.bin_sin[k] = float(std::sin(k * M_PI / B));
+  }
+  int max_count = 0;
+  for (int side = 1; side <= kernels::kMaxSide; side += 2) {
+    max_count = std::max(max_count, p.tap_count[side]);
+    p.tap_centre[side] = -1;
+    for (int i = 0; i < p.tap_count[side]; ++i) {
+      const kernels::Tap& t = taps[std::size_t(p.tap_begin[side] + i)];
+      if (t.dx == 0 && t.dy == 0) p.tap_centre[side] = i;
+    }
+  }
+  std::vector<float> fe;
+  p.fe_ones = 0;
+  if (direction == kernels::kDirOff) {
+    fe.assign(std::size_t(max_count), 1.f);
+    return fe;
+  }
+  const double inv_sin = 1.0 / std::sin(sigma_e_deg * M_PI / 180.0);
+  fe.resize(std::size_t(B) * taps.size());
+  for (int side = 1; side <= kernels::kMaxSide; side += 2) {
+    const int n = p.tap_count[side], b0 = p.tap_begin[side];
+    for (int b = 0; b < B; ++b) {
+      const double a = (b + 0.5) * M_PI / B, ex = std::cos(a), ey = std::sin(a);
+      for (int i = 0; i < n; ++i) {
+        const kernels::Tap& t = taps[std::size_t(b0 + i)];
+        const double len = std::sqrt(double(t.dx) * t.dx + double(t.dy) * t.dy);
+        const double ux = len > 0 ? t.dx / len : 0.0, uy = len > 0 ? t.dy / len : 0.0;
+        const double c1 = std::fabs(ux * ex + uy * ey);  // |v.e1|, v the unit vector p -> q
+        const double c2 = std::fabs(uy * ex - ux * ey);  // |v.e2|, e2 = (-e1y, e1x)
+        const double m = direction == kernels::kDirCross ? std::min(c1, c2) : c2;
+        const bool centre = t.dx == 0 && t.dy == 0;
+        fe[std::size_t(B) * b0 + std::size_t(b) * n + i] =
+            centre ? 1.f : float(std::exp(-0.5 * (m * inv_sin) * (m * inv_sin)));
+      }
+    }
+  }
+  p.fe_ones = int(fe.size());
+  fe.resize(fe.size() + std::size_t(max_count), 1.f);
+  return fe;
 }
 
 void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t> dst, int R,

@@ -40,6 +40,11 @@ void make_gauss_table(float* table);  // kernels::kGaussSize entries of exp(-t^2
 // (0 = always dense), else one tap per k x k cell (k = ceil(side / taps_per_axis)) at a fixed
 // pseudo-random, point-symmetric position inside the cell. Fills begin/count (indexed by side).
 std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* count);
+// f_e of every tap for each of kernels::kDirBins e1 bins (bin centre angle (b + 1/2) pi / bins),
+// laid out as MsdaFilterParams::fe says; exact exp in double; 1 at the centre tap. Also fills the
+// bin boundaries p.bin_cos / p.bin_sin. Empty for direction == kDirOff.
+std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, int direction,
+                                         double sigma_e_deg, kernels::MsdaFilterParams& p);
 
 namespace cpu {
 void bilateral_kinfu(ImageView<const std::uint16_t>, ImageView<std::uint16_t>, int, const float*,

@@ -8,7 +8,9 @@ namespace cpu {
 
 namespace {
 // Integral image I(x+1, y+1) = sum over x' <= x, y' <= y of value(x', y'); row 0 / column 0 zero.
-// Integer sums: the result does not depend on the order (same as the CUDA scan).
+// Integer sums: the result does not depend on the order (same as the CUDA scan). Pass 1: row
+// prefix sums, rows over threads; pass 2: column sums, strips of 64 columns over threads (one
+// parallel region, each thread walks its strip down the rows).
 template <class T, class F>
 void integral(int w, int h, ImageView<T> I, const F& value) {
   for (int x = 0; x <= w; ++x) I(x, 0) = T{};
@@ -21,14 +23,22 @@ void integral(int w, int h, ImageView<T> I, const F& value) {
       I(x + 1, y + 1) = run;
     }
   }
-  for (int y = 1; y < h; ++y) {
+  constexpr int kStrip = 64;
+  const int strips = (w + kStrip - 1) / kStrip;
 #pragma omp parallel for schedule(static)
-    for (int x = 1; x <= w; ++x) {
-      T s = I(x, y + 1);
-      s.add(I(x, y));
-      I(x, y + 1) = s;
-    }
+  for (int sidx = 0; sidx < strips; ++sidx) {
+    const int xa = 1 + sidx * kStrip, xb = xa + kStrip < w + 1 ? xa + kStrip : w + 1;
+    for (int y = 1; y < h; ++y)
+      for (int x = xa; x < xb; ++x) I(x, y + 1).add(I(x, y));
   }
+}
+
+// Rows in chunks of 8, dynamically: per-pixel cost varies a lot (window sizes, holes, early exits).
+template <class F>
+void for_rows_dynamic(int width, int height, const F& f) {
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) f(x, y);
 }
 }  // namespace
 
@@ -44,7 +54,7 @@ void msda_multiscale(ImageView<const std::uint16_t> depth, ImageView<kernels::Mo
                      const kernels::MsdaScaleParams& params) {
   integral(depth.width, depth.height, ii,
            [&](int x, int y) { return kernels::pixel_moments(depth(x, y), x, y); });
-  parallel_for_2d_cpu(depth.width, depth.height,
+  for_rows_dynamic(depth.width, depth.height,
                       kernels::MultiScale{depth, ii, scale, label, center, grad, params});
 }
 
@@ -61,7 +71,7 @@ void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint
                  ImageView<const std::uint8_t> label, ImageView<const float> center,
                  ImageView<const Vec2f> e1, ImageView<const Vec2f> grad,
                  ImageView<std::uint16_t> out, const kernels::MsdaFilterParams& params) {
-  parallel_for_2d_cpu(depth.width, depth.height,
+  for_rows_dynamic(depth.width, depth.height,
                       kernels::MsdaFilter{depth, scale, label, center, e1, grad, out, params});
 }
 

@@ -39,15 +39,15 @@ T3D_HD inline std::uint16_t to_u16(float v) {
 }
 
 // exp(-t^2/2) sampled at t = k / kGaussPerUnit, k = 0 .. kGaussSize-1 (built on the host by
-// make_gauss_table); linear interpolation; 0 beyond the table (t >= 8). Max error ~3e-5.
-constexpr int kGaussPerUnit = 64;
-constexpr int kGaussSize = 8 * kGaussPerUnit + 2;
+// make_gauss_table), the last entry (t = 8) 0; nearest entry, 0 at and beyond t = 8. Max error
+// of the weight t exp(-t^2/2) / (2 kGaussPerUnit) < 6e-4 (a fine table instead of the
+// interpolation: one load and no float->int->float round trip per tap).
+constexpr int kGaussPerUnit = 512;
+constexpr int kGaussSize = 8 * kGaussPerUnit + 1;
 T3D_HD inline float gauss_lookup(const float* table, float t) {
-  const float s = t * float(kGaussPerUnit);
-  if (!(s < float(kGaussSize - 1))) return 0.f;
-  const int i = int(s);
-  const float f = s - float(i);
-  return table[i] + (table[i + 1] - table[i]) * f;
+  float s = t * float(kGaussPerUnit) + 0.5f;
+  s = s < float(kGaussSize - 1) ? s : float(kGaussSize - 1);  // also maps NaN to the 0 entry
+  return table[int(s)];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,23 +337,52 @@ struct Eigen2 {
 
 enum DirectionMode : int { kDirOff = 0, kDirCross = 1, kDirGradient = 2 };
 
-// One sample of a filtering window: offset and its unit direction (0 for the centre).
+// One sample of a filtering window: offset, as ints and as floats (the slope term).
 struct Tap {
   int dx, dy;
-  float ux, uy;
+  float fx, fy;
 };
 constexpr int kMaxSide = 51;
+// f_e is tabulated per tap over kDirBins bins of e1's axis angle in [0, pi) (host-built by
+// make_direction_tables): the per-tap dot products, min and Gaussian become one table load.
+// The bin's centre angle stands for e1, an angular error of at most 90/kDirBins = 1.4 degrees
+// (sigma_e is 30 degrees). Tested against the unbinned formula (MsdaFilterVsDirectFormula).
+constexpr int kDirBins = 64;
+
+// Bin of the axis of unit vector e (e and -e are the same axis): fold into angles [0, pi), then
+// the largest k with angle >= k pi / kDirBins by binary search on the host's boundary unit
+// vectors (bc[k], bs[k]) = (cos, sin)(k pi / kDirBins): sin(angle - k pi/B) >= 0 is monotone in
+// k there. Plain products and compares, so CPU and CUDA pick the same bin.
+T3D_HD inline int direction_bin(Vec2f e, const float* bc, const float* bs) {
+  float ex = e.x, ey = e.y;
+  if (ey < 0.f || (ey == 0.f && ex < 0.f)) {
+    ex = -ex;
+    ey = -ey;
+  }
+  int lo = 0, hi = kDirBins;
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) >> 1;
+    if (bc[mid] * ey - bs[mid] * ex >= 0.f) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
 
 struct MsdaFilterParams {
   float sigma_d;        // range sigma at the reference depth (depth units)
   float inv_ref2;       // 1 / z_ref^2 (depth units) for sigma scaling with the step; 0 = fixed
-  float inv_sin_sigma_e;  // 1 / sin(sigma_e)
+  float inv_sin_sigma_e;  // 1 / sin(sigma_e) (host: builds fe)
   int direction;        // DirectionMode
   int min_window;       // filtering window side at least this (edges guarded by f_d)
   int max_side;         // largest window side in use (max of the scales and min_window)
   bool slope;           // f_d and the average relative to the window's plane (see MsdaFilter)
   const float* gauss;   // exp(-t^2/2) table
   const Tap* taps;      // tap tables of every odd side (host-built, see make_tap_tables)
+  const float* fe;      // f_e of side s, bin b, tap i at kDirBins*tap_begin[s] + b*tap_count[s] + i;
+                        // from fe_ones on: all ones (f_e = 1: direction off or isotropic)
+  int fe_ones;
+  int tap_centre[kMaxSide + 2];  // index of the centre tap in side s's list
+  float bin_cos[kDirBins], bin_sin[kDirBins];  // bin boundaries (direction_bin)
   int tap_begin[kMaxSide + 2];  // taps of side s: [tap_begin[s], tap_begin[s] + tap_count[s])
   int tap_count[kMaxSide + 2];
 };
@@ -365,11 +394,12 @@ struct MsdaFilterParams {
 // instead of preferring neighbours that share p's noise, which otherwise keeps the noise);
 // with the quantization step (z/z_ref)^2. f_e = exp(-(m / sin(sigma_e))^2 / 2) where m is the
 // sine of the angle between v and the nearest eigen axis (cross: min(|v.e1|, |v.e2|)) or
-// between v and the e1 axis (gradient: |v.e2|). Holes and noise pixels exclude themselves.
+// between v and the e1 axis (gradient: |v.e2|), tabulated per tap and e1 bin (fe above; 1 at
+// the centre). Holes and noise pixels exclude themselves.
 // Windows larger than the tap budget are sampled by a point-symmetric stratified jittered
 // pattern (one tap per k x k cell; make_tap_tables): symmetric, so planes stay unbiased, and
 // jittered, so quantization stripes of any period and direction do not alias.
-// Border policy: taps outside the image are skipped.
+// Border policy: taps outside the image are skipped (checked only for windows that cross it).
 struct MsdaFilter {
   ImageView<const std::uint16_t> depth;
   ImageView<const std::uint8_t> scale;
@@ -389,29 +419,38 @@ struct MsdaFilter {
     if (P.inv_ref2 > 0.f) sigma = P.sigma_d * (c * c * P.inv_ref2);
     const float inv_sigma = 1.f / sigma;
     const bool self = lab >= 2 && lab <= 3;
-    const bool dir = P.direction != kDirOff && (e.x != 0.f || e.y != 0.f);
-    float sum = 0.f, wsum = 0.f;
     const Tap* t = P.taps + P.tap_begin[eff];
     const int nt = P.tap_count[eff];
-    for (int i = 0; i < nt; ++i) {
-      const Tap tp = t[i];
-      const int qx = x + tp.dx, qy = y + tp.dy;
-      if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
-      const bool centre = tp.dx == 0 && tp.dy == 0;
-      if (centre && !self) continue;
-      const std::uint16_t dq = s(qx, qy);
-      if (dq == 0) continue;
-      const float ramp = P.slope ? g.x * float(tp.dx) + g.y * float(tp.dy) : 0.f;
-      const float val = float(dq) - ramp;  // D(q) moved onto p along the local plane
-      float w = gauss_lookup(P.gauss, fabs_f(val - c) * inv_sigma);
-      if (dir && !centre) {
-        const float c1 = fabs_f(tp.ux * e.x + tp.uy * e.y);  // |v.e1|
-        const float c2 = fabs_f(tp.uy * e.x - tp.ux * e.y);  // |v.e2|, e2 = (-e1y, e1x)
-        const float m = P.direction == kDirCross ? (c1 < c2 ? c1 : c2) : c2;
-        w *= gauss_lookup(P.gauss, m * P.inv_sin_sigma_e);
+    const float* fe = P.fe + P.fe_ones;
+    if (P.direction != kDirOff && (e.x != 0.f || e.y != 0.f))
+      fe = P.fe + kDirBins * P.tap_begin[eff] + direction_bin(e, P.bin_cos, P.bin_sin) * nt;
+    const float gx = P.slope ? g.x : 0.f, gy = P.slope ? g.y : 0.f;
+    const int r = eff / 2;
+    const int skip = self ? -1 : P.tap_centre[eff];  // holes and noise exclude themselves
+    float sum = 0.f, wsum = 0.f;
+    if (x >= r && y >= r && x + r < width && y + r < height) {
+      // window inside the image: no bounds checks, no branches on the taps
+      for (int i = 0; i < nt; ++i) {
+        const Tap tp = t[i];
+        const std::uint16_t dq = s(x + tp.dx, y + tp.dy);
+        const float val = float(dq) - (gx * tp.fx + gy * tp.fy);  // D(q) onto p's plane
+        float w = gauss_lookup(P.gauss, fabs_f(val - c) * inv_sigma) * fe[i];
+        w = (dq != 0 && i != skip) ? w : 0.f;
+        sum += val * w;
+        wsum += w;
       }
-      sum += val * w;
-      wsum += w;
+    } else {
+      for (int i = 0; i < nt; ++i) {
+        const Tap tp = t[i];
+        const int qx = x + tp.dx, qy = y + tp.dy;
+        if (qx < 0 || qy < 0 || qx >= width || qy >= height || i == skip) continue;
+        const std::uint16_t dq = s(qx, qy);
+        if (dq == 0) continue;
+        const float val = float(dq) - (gx * tp.fx + gy * tp.fy);
+        const float w = gauss_lookup(P.gauss, fabs_f(val - c) * inv_sigma) * fe[i];
+        sum += val * w;
+        wsum += w;
+      }
     }
     if (!(wsum > 0.f)) return lab == 1 ? to_u16(c) : std::uint16_t(0);
     return to_u16(sum / wsum);

@@ -1,0 +1,139 @@
+// `tele3d eval ablation`: msda ablation (which part earns its place) over several sequences, as
+// one JSON and one Markdown table. Variants are method aliases of the filter registry
+// ("msda:direction=0", see baselines/filter_methods.h), each evaluated by eval::evaluate_filters
+// exactly as `tele3d eval filter` does (surface RMSE in the GT region, edge RMSE near GT edges).
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "baselines/filter_methods.h"
+#include "command_registry.h"
+#include "core/errors.h"
+#include "eval/filter_eval.h"
+#include "eval/report.h"
+#include "io/sequence_reader.h"
+#include "progress.h"
+
+namespace {
+
+struct AblationArgs {
+  std::vector<std::string> in;
+  std::string variants = "none,bilateral-kinfu,msda,msda:direction=0,msda:direction=2,msda:multiscale=0";
+  std::string json, md, backend = "cpu";
+  int frames = 2;
+  bool force = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string cell(const nlohmann::json& m, const char* key) {
+  if (!m.contains(key) || m[key].is_null()) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << m[key].get<double>();
+  return o.str();
+}
+
+void run(const AblationArgs& a) {
+  using namespace t3d;
+  const auto variants = split(a.variants);
+  if (variants.empty()) throw UsageError("--variants: empty list");
+  for (const auto& v : variants) {
+    t3d::depth::ParamMap p;
+    const std::string base = baselines::split_method_alias(v, &p);
+    if (base != "none") baselines::make_filter(v, {}, Device::CPU);  // UsageError if bad
+  }
+  if (a.frames < 0) throw UsageError("--frames must be >= 0");
+  const Device device = a.backend == "cuda" ? Device::CUDA : Device::CPU;
+  if (device == Device::CUDA) require_device(device);
+  nlohmann::json result = {{"task", "msda-ablation"}, {"variants", variants}, {"frames", a.frames}};
+  nlohmann::json seqs = nlohmann::json::object();
+  for (const auto& in : a.in) {
+    tools::info("ablation: " + in);
+    auto seq = io::open_sequence(in, io::ReaderOptions{});
+    eval::FilterEvalOptions o;
+    o.methods = variants;
+    o.frames = a.frames;
+    o.device = device;
+    o.write_meshes = false;
+    o.figure_methods.clear();
+    seqs[in] = eval::evaluate_filters(*seq, eval::default_method_factory(), o);
+  }
+  result["sequences"] = seqs;
+
+  // Markdown: per sequence and variant "rmse_mm (ratio to bilateral-kinfu)" and the edge RMSE;
+  // last row the mean ratio over the sequences with a surface RMSE.
+  std::ostringstream md;
+  md << "| sequence |";
+  for (const auto& v : variants) md << " " << v << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < variants.size(); ++i) md << "---|";
+  md << "\n";
+  std::vector<double> ratio_sum(variants.size(), 0.0);
+  std::vector<int> ratio_n(variants.size(), 0);
+  for (const auto& in : a.in) {
+    const auto& ms = seqs[in]["methods"];
+    const auto& bil = ms.value("bilateral-kinfu", nlohmann::json::object());
+    const bool has_b = bil.contains("rmse_mm") && !bil["rmse_mm"].is_null();
+    md << "| " << in.substr(in.find_last_of('/') + 1) << " |";
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const auto& m = ms[variants[i]];
+      md << " " << cell(m, "rmse_mm");
+      if (has_b && m.contains("rmse_mm") && !m["rmse_mm"].is_null()) {
+        const double r = m["rmse_mm"].get<double>() / bil["rmse_mm"].get<double>();
+        std::ostringstream o;
+        o << std::fixed << std::setprecision(3) << r;
+        md << " (" << o.str() << ")";
+        ratio_sum[i] += r;
+        ++ratio_n[i];
+      }
+      if (m.contains("edge_rmse_mm") && !m["edge_rmse_mm"].is_null())
+        md << "; edge " << cell(m, "edge_rmse_mm");
+      md << " |";
+    }
+    md << "\n";
+  }
+  md << "| **mean ratio** |";
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    if (ratio_n[i] == 0) {
+      md << " - |";
+      continue;
+    }
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(3) << ratio_sum[i] / ratio_n[i];
+    md << " **" << o.str() << "** |";
+  }
+  md << "\n";
+  result["markdown"] = md.str();
+  eval::write_result_json(a.json, result, a.force);
+  if (!a.md.empty()) {
+    std::ofstream f(a.md);
+    if (!f) throw InputError(a.md, "cannot write");
+    f << md.str();
+  }
+  std::cout << md.str();
+}
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<AblationArgs>();
+  app.add_option("--in", a->in, "input sequences (repeatable)")->required();
+  app.add_option("--variants", a->variants,
+                 "comma-separated methods or aliases method:k=v[:k=v] (bilateral-kinfu = ratio base)");
+  app.add_option("--frames", a->frames, "frames per sequence (0 = all)");
+  app.add_option("--backend", a->backend, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
+  app.add_option("--json", a->json, "result JSON file")->required();
+  app.add_option("--md", a->md, "Markdown table file");
+  app.add_flag("--force", a->force, "replace an existing JSON file");
+  app.callback([a] { run(*a); });
+}
+
+}  // namespace
+
+T3D_REGISTER_SUBCOMMAND(eval, ablation, "msda ablation table over sequences (method aliases)", setup);
