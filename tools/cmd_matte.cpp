@@ -3,8 +3,8 @@
 //   OUT/mask_color/ mask_depth/ mask/ trimap/ (8-bit PNG, 0/255; trimap 0/128/255),
 //   OUT/depth_filled/ (16-bit PNG, the input's depth units), OUT/nmd_class/ (0 valid, 1 shadow,
 //   2 noise), OUT/matte.json (options and per-stage times).
-// EXTENSION POINT (temporal matting, stage 4): `--stages all` and `--method` are parsed here
-// and routed to run_stage4() below, which the matting stage fills in (writing OUT/alpha/).
+// Stage 4 (`--stages all --method temporal|closed-form|bgsub|freecam|info-flow`): tools/matte_alpha.h
+// writes OUT/alpha/ (16-bit) and OUT/foreground/ (F estimate).
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -18,6 +18,7 @@
 #include "io/sequence_reader.h"
 #include "io/sequence_writer.h"
 #include "matting/foreground_pipeline.h"
+#include "matte_alpha.h"  // stage 4 (matting2)
 #include "progress.h"
 
 namespace {
@@ -29,13 +30,6 @@ struct MatteArgs {
   int background_frames = -1;
   bool force = false;
 };
-
-// Stage 4 (alpha matting) of one frame; to be provided by the temporal matting stage.
-// Returns false while not implemented, so `--stages all` fails cleanly with a usage error.
-bool run_stage4(const MatteArgs& /*args*/, const matting::ForegroundResult& /*r*/,
-                const std::filesystem::path& /*out*/) {
-  return false;
-}
 
 void run_matte(const MatteArgs& a) {
   if (a.stages != "trimap" && a.stages != "all")
@@ -56,6 +50,8 @@ void run_matte(const MatteArgs& a) {
                                     " background-learning frames");
 
   io::OutputDir out(a.out, a.force);
+  std::unique_ptr<tools::MatteAlpha> stage4;  // matting2: alpha/ and foreground/ (matte_alpha.h)
+  if (a.stages == "all") stage4 = std::make_unique<tools::MatteAlpha>(a.method, fo.device, out.path());
   for (const char* d : {"mask_color", "mask_depth", "mask", "trimap", "depth_filled", "nmd_class"})
     std::filesystem::create_directories(out / d);
   auto write = [&](const matting::ForegroundResult& dev) {
@@ -67,8 +63,7 @@ void run_matte(const MatteArgs& a) {
     io::write_u8(out / "trimap" / name, r.trimap);
     io::write_u16(out / "depth_filled" / name, r.depth_filled);
     io::write_u8(out / "nmd_class" / name, r.nmd_class);
-    if (a.stages == "all" && !run_stage4(a, dev, out.path()))
-      throw UsageError("--stages all (method '" + a.method + "') is not available yet; use --stages trimap");
+    if (stage4) stage4->push(dev);
   };
   tools::Progress progress("matte", info.frames);
   for (int i = 0; i < info.frames; ++i) {
@@ -80,10 +75,12 @@ void run_matte(const MatteArgs& a) {
                                       std::to_string(f.color.height()) + " and depth " +
                                       std::to_string(f.depth.width()) + "x" +
                                       std::to_string(f.depth.height()) + " differ in size");
+    if (stage4) stage4->add_frame(f);
     if (auto r = pipeline.push(f)) write(*r);
     progress.update(i + 1);
   }
   if (auto r = pipeline.flush()) write(*r);
+  if (stage4) stage4->finish();
   progress.finish();
 
   const auto& t = pipeline.times();
@@ -99,6 +96,7 @@ void run_matte(const MatteArgs& a) {
                                         {"preprocess", t.preprocess / n},
                                         {"background", t.background / n},
                                         {"trimap", t.trimap / n}}}};
+  if (stage4) meta["stages_ms"]["matting"] = stage4->ms_per_frame(), meta["method"] = a.method;
   std::ofstream(out / "matte.json") << meta.dump(2) << "\n";
   out.commit();
   tools::info("matte: wrote " + std::to_string(info.frames) + " frames to " + a.out);

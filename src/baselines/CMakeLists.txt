@@ -7,3 +7,4 @@ target_sources(tele3d_baselines PRIVATE filter_methods.cpp filter_opencv.cpp)
 target_link_libraries(tele3d_baselines PUBLIC tele3d_depth)
 # matting baselines (FreeCam-style graph cut)
 target_sources(tele3d_baselines PRIVATE matting_freecam.cpp)
+target_sources(tele3d_baselines PRIVATE matting_info_flow.cpp)  # matting2: info-flow baseline

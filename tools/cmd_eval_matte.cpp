@@ -1,0 +1,60 @@
+// tele3d eval matte: alpha matting methods (temporal, closed-form, bgsub, freecam, info-flow) on
+// the trimaps of stages 1-3 of a sequence with ground-truth alpha; MAD, MSE, gradient,
+// connectivity, unknown-band SAD/MSE, dtSSD, MESSDdt, binary F per method and ms per frame.
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command_registry.h"
+#include "core/errors.h"
+#include "eval/matte_eval.h"
+#include "eval/matte_methods.h"
+#include "eval/report.h"
+#include "io/sequence_reader.h"
+#include "progress.h"
+
+namespace {
+using namespace t3d;
+
+struct EvalMatteArgs {
+  std::string in, methods, json, backend = "cpu";
+  int frames = 0;
+  bool force = false;
+};
+
+void run_eval_matte(const EvalMatteArgs& a) {
+  eval::MatteEvalOptions o;
+  std::stringstream ss(a.methods);
+  for (std::string m; std::getline(ss, m, ',');)
+    if (!m.empty()) o.methods.push_back(m);
+  for (const auto& m : o.methods) eval::make_matte_method(m, Device::CPU);  // UsageError early
+  o.foreground.device = device_from_string(a.backend);
+  if (a.frames < 0) throw UsageError("--frames must be >= 0");
+  o.max_frames = a.frames;
+  auto reader = io::open_sequence(a.in);
+  const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
+  tools::Progress progress("eval matte", n);
+  nlohmann::json result = eval::evaluate_matte(*reader, o, [&](int i) { progress.update(i); });
+  progress.finish();
+  result["options"] = {{"methods", a.methods.empty() ? "all" : a.methods},
+                       {"backend", a.backend},
+                       {"frames", a.frames}};
+  eval::write_result_json(a.json, result, a.force);
+  tools::info("eval matte: wrote " + a.json);
+}
+
+void setup_eval_matte(CLI::App& sub) {
+  auto a = std::make_shared<EvalMatteArgs>();
+  sub.add_option("--in", a->in, "sequence with ground-truth alpha")->required();
+  sub.add_option("--methods", a->methods,
+                 "comma-separated methods (temporal,closed-form,bgsub,freecam,info-flow; default all)");
+  sub.add_option("--json", a->json, "result file")->required();
+  sub.add_option("--backend", a->backend, "cpu | cuda (stages 1-3, closed-form, temporal)");
+  sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
+  sub.add_flag("--force", a->force, "replace an existing result file");
+  sub.callback([a] { run_eval_matte(*a); });
+}
+
+T3D_REGISTER_SUBCOMMAND(eval, matte, "alpha matting methods against ground-truth alpha (Table 4.1 "
+                        "quality, flicker)", setup_eval_matte);
+}  // namespace
