@@ -25,7 +25,7 @@ std::vector<OptionSpec> MsdaOptions::specs() {
       {"multiscale", 1, 0, 1, "1 per-pixel optimal scale; 0 largest scale everywhere (ablation)", true},
       {"dog_sigma", 1.0, 0.5, 4, "derivative-of-Gaussian sigma (px) of the structure tensor gradients"},
       {"coherence_min", 0.3, 0, 1, "tensor coherence below which f_e = 1 (no dominant direction)"},
-      {"taps", 9, 0, 51, "max samples per window axis (large windows strided); 0 = every pixel", true},
+      {"taps", 7, 0, 51, "max samples per window axis (large windows: one jittered tap per cell); 0 = every pixel", true},
       {"min_window", 5, 1, 51, "filtering window side at least this (f_d keeps edges)", true},
       {"slope", 1, 0, 1, "1: f_d and the average on D(q) - g.(q-p), g the window's plane gradient; 0: plain D(q)", true},
       {"focal_px", 580, 100, 5000, "IR focal length (px) of the quantization step model"},

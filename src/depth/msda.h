@@ -26,7 +26,7 @@ struct MsdaOptions {
   bool multiscale = true;    // false: every pixel uses the largest scale (ablation)
   float dog_sigma = 1.f;     // derivative-of-Gaussian sigma (px) of the gradients
   float coherence_min = 0.3f;  // below: no predominant direction, f_e = 1
-  int taps = 9;              // max samples per window axis (strided large windows); 0 = all
+  int taps = 7;              // max samples per window axis (jittered large windows); 0 = all
   int min_window = 5;        // filtering window side at least this (f_d guards edges)
   bool slope = true;         // f_d and the average relative to the local plane of stage 1
   float focal_px = 580.f;    // Kinect v1 IR focal length (step model)
