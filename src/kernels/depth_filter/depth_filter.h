@@ -42,7 +42,8 @@ void make_gauss_table(float* table);  // kernels::kGaussSize entries of exp(-t^2
 std::vector<kernels::Tap> make_tap_tables(int taps_per_axis, int* begin, int* count);
 // f_e of every tap for each of kernels::kDirBins e1 bins (bin centre angle (b + 1/2) pi / bins),
 // laid out as MsdaFilterParams::fe says; exact exp in double; 1 at the centre tap. Also fills the
-// bin boundaries p.bin_cos / p.bin_sin. Empty for direction == kDirOff.
+// bin boundaries p.bin_cos / p.bin_sin, p.tap_centre and p.fe_ones (a row of ones at the end;
+// only that row for direction == kDirOff).
 std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, int direction,
                                          double sigma_e_deg, kernels::MsdaFilterParams& p);
 
