@@ -11,11 +11,14 @@
 #include "datasets/generator.h"
 #include "eval/filter_eval.h"
 #include "eval/masks_eval.h"
+#include "eval/matte_methods.h"
+#include "eval/matte_metrics.h"
 #include "eval/report.h"
 #include "eval/synthetic_io.h"
 #include "io/environment.h"
 #include "io/output_dir.h"
 #include "io/sequence_reader.h"
+#include "matting/closed_form_foreground.h"
 #include "matting/foreground_pipeline.h"
 
 namespace fs = std::filesystem;
@@ -60,39 +63,106 @@ std::string fmt(const nlohmann::json& v, int precision = 3) {
   return s.str();
 }
 
-// Runs stages 1-3 over the sequence and draws colour, masks, trimap and hole-filled depth of a
-// few frames after the background-learning ones.
-void foreground_panels(io::SequenceReader& seq, Device device, const fs::path& png) {
+// A float alpha in [0, 1] drawn as grey.
+cv::Mat alpha_mat(const Image<float>& a) {
+  cv::Mat f(a.height(), a.width(), CV_32F, const_cast<float*>(a.data())), g, bgr;
+  f.convertTo(g, CV_8U, 255.0);
+  cv::cvtColor(g, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+// I' = alpha F + (1 - alpha) B' with F the closed-form foreground estimate (not the observed
+// colour, which carries the old background at fractional pixels).
+cv::Mat composite(const Image<Rgb8>& color, const Image<float>& alpha, const cv::Mat& background) {
+  const Image<Vec3f> fg = estimate_foreground(color, alpha).foreground;  // RGB in [0, 1]
+  cv::Mat bg, out(color.height(), color.width(), CV_8UC3);
+  cv::resize(background, bg, out.size());
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const float a = alpha(x, y);
+      const Vec3f F = fg(x, y);
+      const float rgb[3] = {F.x, F.y, F.z};
+      const auto B = bg.at<cv::Vec3b>(y, x);  // BGR
+      for (int k = 0; k < 3; ++k)
+        out.at<cv::Vec3b>(y, x)[k] = cv::saturate_cast<uchar>(a * 255.f * rgb[2 - k] + (1 - a) * B[k]);
+    }
+  return out;
+}
+
+struct ForegroundFigures {
+  nlohmann::json matte;  // per shown frame: alpha errors against ground truth
+};
+
+// Runs stages 1-3 over the sequence and temporal matting (stage 4) over its last frames, and
+// draws, for three consecutive frames: colour, raw and hole-filled depth, colour and depth masks,
+// trimap, alpha and the person composited over a new background.
+ForegroundFigures foreground_panels(io::SequenceReader& seq, Device device, const fs::path& png) {
   const SequenceInfo& info = seq.info();
   matting::ForegroundOptions fo;
   fo.device = device;
   matting::ForegroundPipeline pipeline(info, fo);
-  const int n = info.frames, first = pipeline.background_frames();
-  std::vector<int> shown;
-  for (int k = 2; k >= 0; --k) shown.push_back(std::max(first, n - 1 - k * std::max(1, (n - first) / 3)));
+  const int n = info.frames;
+  // Temporal matting costs seconds per frame on the CPU: only the last frames are matted (the
+  // first of them without a previous alpha), which is enough for three consecutive panels.
+  const int matte_from = std::max(pipeline.background_frames(), n - 6);
+  const int shown_from = n - 3;
+  auto method = make_matte_method("temporal", device);
+
+  // The new background: the synthetic `room` preset's first frame.
+  synth::GenOptions g;
+  g.frames = 1;
+  g.width = info.width;
+  g.height = info.height;
+  synth::SynthFrame room;
+  synth::make_generator("room", g)->render(0, room, {false, false, false});
+  const cv::Mat new_background = to_mat(room.frame.color);
+
+  std::map<int, matting::ForegroundResult> results;
   std::vector<cv::Mat> rows;
-  auto draw = [&](const matting::ForegroundResult& r0) {
-    if (std::find(shown.begin(), shown.end(), r0.index) == shown.end()) return;
-    const matting::ForegroundResult r = r0.to(Device::CPU);
-    const Frame f = seq.read(r.index);
+  ForegroundFigures figs;
+  figs.matte = nlohmann::json::array();
+  auto draw = [&](const MatteOutput& m) {
+    if (m.index < shown_from) return;
+    const matting::ForegroundResult& r = results.at(m.index);
+    const Frame f = seq.read(m.index);
     std::vector<cv::Mat> cells = {
-        labelled(to_mat(f.color), "frame " + std::to_string(r.index) + ": colour"),
+        labelled(to_mat(f.color), "frame " + std::to_string(m.index) + ": colour"),
         labelled(depth_mat(f.depth, f.depth_scale), "raw depth"),
         labelled(depth_mat(r.depth_filled, f.depth_scale), "hole-filled depth"),
         labelled(to_mat(r.mask_color), "colour mask"),
         labelled(to_mat(r.mask_depth), "depth mask"),
-        labelled(to_mat(r.trimap), "trimap (adaptive fusion)")};
+        labelled(to_mat(r.trimap), "trimap (adaptive fusion)"),
+        labelled(alpha_mat(m.alpha), "alpha (temporal matting)"),
+        labelled(composite(f.color, m.alpha, new_background), "composite over a new scene")};
     cv::Mat row;
     cv::hconcat(cells, row);
     rows.push_back(row);
+    if (auto gt = seq.ground_truth(m.index); gt && !gt->alpha.empty()) {
+      const cv::Mat a(m.alpha.height(), m.alpha.width(), CV_32F, const_cast<float*>(m.alpha.data()));
+      const cv::Mat ga(gt->alpha.height(), gt->alpha.width(), CV_32F, gt->alpha.data());
+      const MatteErrors e = matte_errors(a, ga);
+      figs.matte.push_back({{"frame", m.index}, {"mad", e.mad}, {"mse", e.mse}, {"grad", e.grad},
+                            {"conn", e.conn}});
+    }
+  };
+  auto take = [&](const matting::ForegroundResult& r0) {
+    if (r0.index < matte_from) return;
+    matting::ForegroundResult r = r0.to(Device::CPU);
+    const Frame raw = seq.read(r.index);
+    const int index = r.index;
+    results.emplace(index, std::move(r));
+    for (const auto& m : method->push(raw, results.at(index))) draw(m);
   };
   for (int i = 0; i < n; ++i)
-    if (auto r = pipeline.push(seq.read(i))) draw(*r);
-  if (auto r = pipeline.flush()) draw(*r);
-  if (rows.empty()) return;
-  cv::Mat all;
-  cv::vconcat(rows, all);
-  cv::imwrite(png.string(), all);
+    if (auto r = pipeline.push(seq.read(i))) take(*r);
+  if (auto r = pipeline.flush()) take(*r);
+  for (const auto& m : method->flush()) draw(m);
+  if (!rows.empty()) {
+    cv::Mat all;
+    cv::vconcat(rows, all);
+    cv::imwrite(png.string(), all);
+  }
+  return figs;
 }
 
 std::string params_text(const std::map<std::string, std::string>& params) {
@@ -177,8 +247,17 @@ nlohmann::json run_demo(const DemoOptions& opt) {
        << fmt(masks["shadow"]["recall"]) << ". Hole filling: shadow MAE "
        << fmt(masks["holes"]["shadow_mae_mm"], 1) << " mm, noise MAE "
        << fmt(masks["holes"]["noise_mae_mm"], 1) << " mm.\n\n";
-    foreground_panels(*seq, opt.device, out / "foreground.png");
-    md << "![foreground stages](foreground.png)\n\n";
+    const ForegroundFigures figs = foreground_panels(*seq, opt.device, out / "foreground.png");
+    demo["matte"] = figs.matte;
+    md << "## 3. Temporal matting and composite (thesis ch. 4.5)\n\n"
+       << "Three consecutive frames: stages 1-3, the temporal matte and the person composited "
+          "over a new scene with the closed-form foreground estimate F. Alpha errors against "
+          "ground truth (x1e3, as in the video-matting benchmarks):\n\n"
+       << "| frame | MAD | MSE | gradient | connectivity |\n|---|---|---|---|---|\n";
+    for (const auto& m : figs.matte)
+      md << "| " << m["frame"].get<int>() << " | " << fmt(m["mad"], 2) << " | " << fmt(m["mse"], 2)
+         << " | " << fmt(m["grad"], 2) << " | " << fmt(m["conn"], 2) << " |\n";
+    md << "\n![foreground stages, matte and composite](foreground.png)\n\n";
   } else {
     md << "## 2. Foreground extraction\n\nSkipped: the input has no ground truth or no frames "
           "after its background frames.\n\n";
