@@ -20,6 +20,11 @@ struct EvalMasksArgs {
   std::vector<std::string> in;
   std::string fusion = "adaptive,intersection,union", json, backend = "cpu";
   int frames = 0;
+  // Variants of the thesis' defaults for the measurements in src/matting/README.md.
+  int edge_search_px = matting::PreprocessOptions{}.edge_search_px;
+  int erode_iterations = matting::TrimapOptions{}.erode_iterations;
+  int dilate_iterations = matting::TrimapOptions{}.dilate_iterations;
+  bool color_shadow = false;
   bool force = false;
 };
 
@@ -31,6 +36,12 @@ void run_eval_masks(const EvalMasksArgs& a) {
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;
+  o.foreground.preprocess.edge_search_px = a.edge_search_px;
+  o.foreground.trimap.erode_iterations = a.erode_iterations;
+  o.foreground.trimap.dilate_iterations = a.dilate_iterations;
+  o.foreground.background.color_shadow.enabled = a.color_shadow;
+  o.foreground.preprocess.validate();
+  o.foreground.trimap.validate();
   std::vector<nlohmann::json> videos;
   for (const auto& path : a.in) {
     auto reader = io::open_sequence(path);
@@ -40,7 +51,11 @@ void run_eval_masks(const EvalMasksArgs& a) {
     progress.finish();
   }
   nlohmann::json result = eval::summarize_masks(videos);
-  result["options"] = {{"fusion", a.fusion}, {"backend", a.backend}, {"frames", a.frames}};
+  result["options"] = {{"fusion", a.fusion}, {"backend", a.backend}, {"frames", a.frames},
+                       {"edge_search_px", a.edge_search_px},
+                       {"erode_iterations", a.erode_iterations},
+                       {"dilate_iterations", a.dilate_iterations},
+                       {"color_shadow", a.color_shadow}};
   eval::write_result_json(a.json, result, a.force);
   tools::info("eval masks: wrote " + a.json);
 }
@@ -52,6 +67,12 @@ void setup_eval_masks(CLI::App& sub) {
   sub.add_option("--json", a->json, "result file")->required();
   sub.add_option("--backend", a->backend, "cpu | cuda");
   sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
+  sub.add_option("--edge-search-px", a->edge_search_px,
+                 "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
+  sub.add_option("--erode-iterations", a->erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
+  sub.add_option("--dilate-iterations", a->dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
+  sub.add_flag("--color-shadow", a->color_shadow,
+               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity)");
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_masks(*a); });
 }

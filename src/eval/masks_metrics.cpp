@@ -73,6 +73,9 @@ void TrimapCounts::add(const Image<std::uint8_t>& trimap, const Image<float>& al
       const bool frac = a > 0.f && a < 1.f;
       fractional += frac;
       fractional_unknown += frac && t == 128;
+      fractional_bg += frac && t == 0;
+      fractional_faint += frac && a < 0.1f;
+      fractional_faint_unknown += frac && a < 0.1f && t == 128;
       known_fg += t == 255;
       known_fg_wrong += t == 255 && a < 0.5f;
       known_bg += t == 0;
@@ -87,6 +90,8 @@ void TrimapCounts::add(const Image<std::uint8_t>& trimap, const Image<float>& al
 }
 TrimapCounts& TrimapCounts::operator+=(const TrimapCounts& o) {
   fractional += o.fractional, fractional_unknown += o.fractional_unknown;
+  fractional_bg += o.fractional_bg, fractional_faint += o.fractional_faint;
+  fractional_faint_unknown += o.fractional_faint_unknown;
   known_fg += o.known_fg, known_fg_wrong += o.known_fg_wrong;
   known_bg += o.known_bg, known_bg_wrong += o.known_bg_wrong;
   unknown += o.unknown, contour += o.contour;
@@ -98,6 +103,13 @@ nlohmann::json TrimapCounts::measures() const {
   j["known_fg_error"] = num(ratio(known_fg_wrong, known_fg));
   j["known_bg_error"] = num(ratio(known_bg_wrong, known_bg));
   j["unknown_width_px"] = num(ratio(unknown, contour));
+  j["fractional_in_bg"] = num(ratio(fractional_bg, fractional));
+  j["fractional_in_fg"] = num(ratio(fractional - fractional_unknown - fractional_bg, fractional));
+  // Coverage without the faint tail (alpha < 0.1: mostly single hair strands), whose pixels
+  // are the ones a band of fixed width around the silhouette misses.
+  const double strong = fractional - fractional_faint;
+  const double strong_unknown = fractional_unknown - fractional_faint_unknown;
+  j["unknown_coverage_alpha_ge_0.1"] = num(ratio(strong_unknown, strong));
   return j;
 }
 

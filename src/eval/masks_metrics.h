@@ -26,13 +26,18 @@ struct BinaryCounts {
 struct TrimapCounts {
   double fractional = 0;          // pixels with 0 < alpha < 1
   double fractional_unknown = 0;  // ... of which in the unknown band
+  double fractional_bg = 0;       // ... of which marked known background (beyond the band)
+  double fractional_faint = 0;    // ... of which alpha < 0.1 (faint hair-strand coverage)
+  double fractional_faint_unknown = 0;  // ... faint ones in the unknown band
   double known_fg = 0, known_fg_wrong = 0;  // trimap 255; of which alpha < 0.5
   double known_bg = 0, known_bg_wrong = 0;  // trimap 0; of which alpha > 0.5
   double unknown = 0;             // unknown pixels
   double contour = 0;             // ground-truth contour pixels (alpha > 0.5, a 4-neighbour not)
   void add(const Image<std::uint8_t>& trimap, const Image<float>& alpha);
   TrimapCounts& operator+=(const TrimapCounts& o);
-  // unknown_coverage, known_fg_error, known_bg_error, unknown_width_px (= unknown / contour).
+  // unknown_coverage, known_fg_error, known_bg_error, unknown_width_px (= unknown / contour),
+  // fractional_in_bg / fractional_in_fg (where the uncovered fractional pixels are),
+  // unknown_coverage_alpha_ge_0.1 (coverage of the pixels with 0.1 <= alpha < 1).
   nlohmann::json measures() const;
 };
 

@@ -20,8 +20,16 @@ void GmmOptions::validate(const char* which) const {
   if (!(init_weight > 0.f && init_weight < 1.f)) throw UsageError(w + "init_weight must be in (0, 1)");
 }
 
+void ColorShadowOptions::validate() const {
+  if (!(beta_lo > 0.f && beta_lo < beta_hi && beta_hi <= 1.f))
+    throw UsageError("background model: colour shadow needs 0 < beta_lo < beta_hi <= 1");
+  if (!(chroma > 0.f && chroma < 1.f))
+    throw UsageError("background model: colour shadow chroma must be in (0, 1)");
+}
+
 void BackgroundModelOptions::validate() const {
   color.validate("colour");
+  color_shadow.validate();
   depth.validate("depth");
   if (history < 1) throw UsageError("background model: history must be >= 1");
   if (learn_frames < 1) throw UsageError("background model: learn_frames must be >= 1");
@@ -96,6 +104,12 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
   const float rate = next_learning_rate();
   gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(),
                  params(opt_.color, 3, rate), d);
+  if (opt_.color_shadow.enabled) {
+    const ColorShadowOptions& cs = opt_.color_shadow;
+    const ColorShadowParams sp{opt_.color.nmixtures, cs.beta_lo, cs.beta_hi,
+                               cs.chroma * cs.chroma, 16.f * 16.f * 3.f};  // |mu| < 16 levels/ch: too dark
+    color_shadow_suppress(color.view(), color_model_.cview(), mask_color.view(), sp, d);
+  }
   gmm_depth_update(depth.view(), depth_model_.view(), mask_depth.view(),
                    params(opt_.depth, 1, rate), to_disp, d);
   ++frames_;

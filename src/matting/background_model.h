@@ -21,6 +21,18 @@ struct GmmOptions {
   void validate(const char* which) const;  // throws UsageError
 };
 
+// Optional cast-shadow test on the colour mask (not in the thesis; Horprasert et al. 1999):
+// a colour-foreground pixel darker than the background mean by a ratio in [beta_lo, beta_hi]
+// with nearly the same chromaticity is a shadow on the background. See README.md for the
+// measured effect.
+struct ColorShadowOptions {
+  bool enabled = false;   // off = the thesis' colour mask
+  float beta_lo = 0.4f;   // (0, beta_hi) darkest brightness ratio still taken as shadow
+  float beta_hi = 0.95f;  // (beta_lo, 1] a shadow is at least this much darker
+  float chroma = 0.1f;    // (0, 1) max colour distortion relative to the shadowed background
+  void validate() const;  // throws UsageError
+};
+
 struct BackgroundModelOptions {
   // Colour in 8-bit RGB levels. KB/OpenCV MOG defaults except noise_sigma (see README.md).
   GmmOptions color{5, 0.7f, 2.5f, 15.f, 30.f, 0.05f};
@@ -29,6 +41,7 @@ struct BackgroundModelOptions {
   GmmOptions depth{5, 0.7f, 2.5f, 2.f, 8.f, 0.05f};
   int history = 300;          // [1, inf) window L: online learning rate 1/L after learn_frames
   bool update_online = true;  // false: the model is frozen after learn_frames frames
+  ColorShadowOptions color_shadow;
   int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
   void validate() const;
 };

@@ -13,6 +13,8 @@ void PreprocessOptions::validate() const {
   if (!(min_shadow_width_px >= 0.f)) throw UsageError("preprocess: min_shadow_width_px must be >= 0");
   if (fill_pixels < 3 || fill_pixels > kMaxFillPixels)
     throw UsageError("preprocess: fill_pixels must be in 3..16");
+  if (edge_search_px < 0 || edge_search_px > 8)
+    throw UsageError("preprocess: edge_search_px must be in 0..8");
   if (!(temporal_sigma > 0.f)) throw UsageError("preprocess: temporal_sigma must be > 0");
   if (bilateral_radius < 0 || bilateral_radius > kMaxBilateralRadius)
     throw UsageError("preprocess: bilateral_radius must be in 0..4");
@@ -46,6 +48,7 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.threshold_px = opt_.shadow_threshold_px;
   p.min_width_px = opt_.min_shadow_width_px;
   p.fill_pixels = opt_.fill_pixels;
+  p.edge_search_px = opt_.edge_search_px;
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
   return p;
 }

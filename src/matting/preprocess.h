@@ -15,6 +15,10 @@ struct PreprocessOptions {
   float shadow_threshold_px = 7.f;   // [0, inf) |run length - theoretical width| below: shadow
   float min_shadow_width_px = 1.f;   // [0, inf) a shadow needs an occluder this wide (px)
   int fill_pixels = 8;               // [3, 16] N valid pixels right of a shadow (trimmed mean)
+  // [0, 8] px: z_left / z_right of the shadow test are the nearest / farthest valid depth within
+  // this many px left / right of the run (0 = Yu's neighbours). 2 = the edge jitter of a
+  // Kinect-v1 (lateral noise + misregistration); see nmd_impl.h and src/matting/README.md.
+  int edge_search_px = 2;
   float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
   bool temporal = true;              // false: frame t alone (no latency, no temporal average)
   int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral

@@ -83,6 +83,51 @@ TEST_P(PreprocessTest, RunsFarFromTheModelAndRunsWithoutAnEdgeAreNoise) {
   for (std::size_t i = 0; i < o.filled.size(); ++i) ASSERT_NE(o.filled.data()[i], 0);
 }
 
+// Edge jitter (lateral noise, misregistration) moves single pixels into a shadow. The sensor
+// geometry is the oracle: every NMD pixel right of the box within its theoretical shadow width
+// is a shadow, whatever stray valid pixel splits or ends the run.
+TEST_P(PreprocessTest, ShadowSplitOrEndedByAStrayPixelIsShadowWithEdgeSearch) {
+  test::BoxScene s;
+  s.z_box = 2.5f;  // a 2.9 px shadow, as a person 0.5-1 m before a wall leaves at 2.5 m
+  ASSERT_EQ(s.shadow_px(), 3);
+  Frame f = s.frame(0, true);
+  const auto wall = std::uint16_t(std::lround(s.z_wall * s.depth_scale));
+  const auto box = std::uint16_t(std::lround(s.z_box * s.depth_scale));
+  const int x1 = s.box_x1, y_split = 40, y_end = 50;
+  f.depth(x1 + 1, y_split) = wall;  // [box][0][wall][0][wall]: a wall pixel jittered in
+  f.depth(x1 + 2, y_end) = box;     // [box][0][0][box][wall]: a box pixel jittered to its end
+  for (int search : {0, 1, 2}) {
+    PreprocessOptions opt;
+    opt.edge_search_px = search;
+    const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, geometry(s), device());
+    const char* msg = "edge_search_px ";
+    // First part of the split shadow: Yu's neighbours are box and wall already.
+    EXPECT_EQ(o.cls(x1, y_split), kClassShadow) << msg << search;
+    // Second part: its left neighbour is the stray wall pixel (width 0); the box is 2 px
+    // beyond it (one NMD pixel between), so it is found from a search of 2 px on.
+    EXPECT_EQ(o.cls(x1 + 2, y_split), search >= 2 ? kClassShadow : kClassNoise) << msg << search;
+    // The run ends at the stray box pixel (width 0); the wall is 1 px beyond it.
+    for (int x : {x1, x1 + 1})
+      EXPECT_EQ(o.cls(x, y_end), search >= 1 ? kClassShadow : kClassNoise) << msg << search;
+    // Untouched rows: the plain shadow under every setting.
+    for (int x = x1; x < x1 + 3; ++x) EXPECT_EQ(o.cls(x, 70), kClassShadow) << msg << search;
+  }
+}
+
+TEST_P(PreprocessTest, EdgeSearchFindsNoOccluderOnAFlatWall) {
+  test::BoxScene s;
+  s.shadow = false;
+  Frame f = s.frame(0, false);
+  // Holes of 1..5 px separated by single valid pixels: no depth step anywhere, so noise.
+  for (int x = 20, len = 1; x + len < s.width && len <= 5; x += len + 1, ++len)
+    for (int i = 0; i < len; ++i) f.depth(x + i, 70) = 0;
+  PreprocessOptions opt;
+  opt.edge_search_px = 8;
+  const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, geometry(s), device());
+  for (int x = 0; x < s.width; ++x)
+    ASSERT_EQ(o.cls(x, 70), f.depth(x, 70) ? kClassValid : kClassNoise) << x;
+}
+
 TEST_P(PreprocessTest, ShadowFillIsTheTemporalGaussianOfTrimmedMeans) {
   test::BoxScene s;
   s.width = 120;
@@ -135,8 +180,10 @@ TEST_P(PreprocessTest, NoiseFillIsTheJointBilateralOfThreeFrames) {
   }
   for (int y = 14; y < 17; ++y) {
     for (int x = 19; x < 22; ++x) f[1].depth(x, y) = 0;
-    f[1].depth(18, y) = 2600;  // left farther than right: no occluder, so a noise run
-    f[1].depth(22, y) = 2000;
+    // Left farther than right within the shadow test's edge search (2 px): no occluder, so
+    // a noise run.
+    for (int x = 16; x <= 18; ++x) f[1].depth(x, y) = 2600;
+    for (int x = 22; x <= 24; ++x) f[1].depth(x, y) = 2000;
   }
   f[0].depth(20, 15) = 0;  // invalid pixels of the neighbours are skipped too
   PreprocessOptions opt;

@@ -33,6 +33,16 @@ void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
   T3D_DISPATCH(device, gmm_rgb_update, color, model, mask, p);
 }
 
+void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                           ImageView<std::uint8_t> mask, const ColorShadowParams& p,
+                           Device device) {
+  same_size(color, mask, "color_shadow_suppress");
+  if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures || model.width != color.width * p.nmixtures ||
+      model.height != color.height)
+    throw std::invalid_argument("color_shadow_suppress: model size");
+  T3D_DISPATCH(device, color_shadow_suppress, color, model, mask, p);
+}
+
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
                       ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
                       Device device) {

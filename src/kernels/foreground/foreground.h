@@ -17,6 +17,11 @@ void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
                       ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
                       Device device);
+// Optional (not in the thesis): colour-mask pixels that look like cast shadows on the
+// background become background (ColorShadowParams). model as for gmm_rgb_update.
+void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                           ImageView<std::uint8_t> mask, const ColorShadowParams& p,
+                           Device device);
 
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
 // joint bilateral. prev/next (and their colour) may be empty views (first/last frame).
@@ -44,6 +49,8 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
                       const GmmParams&);                                                       \
   void gmm_depth_update(ImageView<const std::uint16_t>, ImageView<Gauss1>,                     \
                         ImageView<std::uint8_t>, const GmmParams&, DepthToDisparity);          \
+  void color_shadow_suppress(ImageView<const Rgb8>, ImageView<const GaussRgb>,                \
+                             ImageView<std::uint8_t>, const ColorShadowParams&);               \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
                          ImageView<std::uint8_t>, const ShadowParams&);                        \

@@ -41,6 +41,18 @@ struct DepthToDisparity {
   T3D_HD float operator()(std::uint16_t raw) const { return c / float(raw); }
 };
 
+// Cast-shadow test on the colour mask (Horprasert, Harwood, Davis 1999, as used in RGB
+// background subtraction): a foreground pixel I is a shadow on the background when, against the
+// mean mu of its top-ranked background Gaussian, its brightness ratio b = (I.mu)/(mu.mu) lies in
+// [beta_lo, beta_hi] and its colour distortion is small: |I - b mu|^2 <= chroma^2 b^2 |mu|^2.
+struct ColorShadowParams {
+  int nmixtures;   // K of the colour model
+  float beta_lo;   // darkest shadow accepted (0.4)
+  float beta_hi;   // a shadow is darker than this (0.95)
+  float chroma2;   // chroma^2: squared relative colour distortion (0.1^2)
+  float min_mu2;   // |mu|^2 below this: too dark to tell, left foreground
+};
+
 // NMD classes written by the preprocessing kernels (nmd_class image).
 enum NmdClass : std::uint8_t { kClassValid = 0, kClassShadow = 1, kClassNoise = 2 };
 
@@ -55,6 +67,7 @@ struct ShadowParams {
   float threshold_px;   // |run length - theoretical width| < threshold -> shadow (7)
   float min_width_px;   // a shadow needs an occluder: theoretical width >= this
   int fill_pixels;      // N valid pixels right of the run for the trimmed mean (8)
+  int edge_search_px;   // z_left / z_right: nearest / farthest valid depth this far beyond the run
   float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
 };
 

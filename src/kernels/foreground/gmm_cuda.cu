@@ -14,5 +14,10 @@ void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> mo
   parallel_for_2d_cuda(depth.width, depth.height, kernels::GmmDepthUpdate{depth, model, mask, p, to_disp});
 }
 
+void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                           ImageView<std::uint8_t> mask, const ColorShadowParams& p) {
+  parallel_for_2d_cuda(color.width, color.height, kernels::ColorShadowSuppress{color, model, mask, p});
+}
+
 }  // namespace cuda
 }  // namespace t3d

@@ -225,5 +225,38 @@ struct GmmDepthUpdate {
   static constexpr float kWeightEps = 1.1920929e-07f;
 };
 
+// Colour mask pixels that are cast shadows on the background (see ColorShadowParams) become
+// background. Runs after GmmRgbUpdate on the updated model; Gaussian 0, the top-ranked one, is
+// the background's most probable mode (it is always among the background Gaussians). Only +, -,
+// * and one division per pixel: exact CPU/CUDA parity. Loop range: every pixel; no neighbours.
+struct ColorShadowSuppress {
+  ImageView<const Rgb8> color;
+  ImageView<const GaussRgb> model;
+  ImageView<std::uint8_t> mask;
+  ColorShadowParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    if (mask(x, y) == 0) return;
+    const GaussRgb& g = model.row(y)[x * p.nmixtures];
+    if (!(g.weight > 0.f)) return;
+    const Rgb8 c = color(x, y);
+    const float I[3] = {float(c.r), float(c.g), float(c.b)};
+    float im = 0.f, mm = 0.f;
+    for (int ch = 0; ch < 3; ++ch) {
+      im += I[ch] * g.mean[ch];
+      mm += g.mean[ch] * g.mean[ch];
+    }
+    if (!(mm >= p.min_mu2)) return;
+    const float b = im / mm;
+    if (!(b >= p.beta_lo && b <= p.beta_hi)) return;
+    float cd = 0.f;
+    for (int ch = 0; ch < 3; ++ch) {
+      const float d = I[ch] - b * g.mean[ch];
+      cd += d * d;
+    }
+    if (cd <= p.chroma2 * (b * b) * mm) mask(x, y) = 0;
+  }
+};
+
 }  // namespace kernels
 }  // namespace t3d

@@ -68,8 +68,24 @@ struct NmdRuns {
 
     bool shadow = false;
     if (x > 0 && end < cur.width) {
-      const float zl = float(cur(x - 1, y)) / p.depth_scale;
-      const float zr = float(cur(end, y)) / p.depth_scale;
+      // z_left is the occluder's depth, z_right the shadowed background's (Yu et al.). Yu reads
+      // them at the run's two neighbours. Near depth edges a sensor's lateral noise and the
+      // colour-depth misregistration move pixels by 1-2 px, so a shadow a few px wide is often
+      // split by a background pixel (its second part then starts right of a background pixel:
+      // z_left = z_right, width 0, "noise"), or ends at a stray occluder pixel. We therefore take
+      // the nearest valid depth among the edge_search_px valid-or-not pixels left of the run and
+      // the farthest among those right of it; edge_search_px = 0 is Yu's literal rule.
+      std::uint16_t rl = cur(x - 1, y), rr = cur(end, y);
+      for (int i = x - 2; i >= 0 && i >= x - 1 - p.edge_search_px; --i) {
+        const std::uint16_t v = cur(i, y);
+        if (v != 0 && v < rl) rl = v;
+      }
+      for (int i = end + 1; i < cur.width && i <= end + p.edge_search_px; ++i) {
+        const std::uint16_t v = cur(i, y);
+        if (v > rr) rr = v;
+      }
+      const float zl = float(rl) / p.depth_scale;
+      const float zr = float(rr) / p.depth_scale;
       const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
       const float diff = float(len) - width;
       shadow = width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
