@@ -2,13 +2,14 @@
 // (CPU frame in, CPU frame out: upload and download included on CUDA), bilateral-kinfu.
 #include "bench_depth_scene.h"
 #include "bench_util.h"
+#include "depth/bench_names.h"
 #include "depth/bilateral.h"
 #include "depth/msda.h"
 
 namespace {
 using namespace t3d;
 
-enum class Stage { MultiScale, Direction, Filter };
+enum class Stage { MultiScale, Direction, Filter, All };
 
 void msda_stage(benchmark::State& state, Device d, Stage stage) {
   const auto host = bench::depth_scene_640x480();
@@ -21,6 +22,7 @@ void msda_stage(benchmark::State& state, Device d, Stage stage) {
     if (stage == Stage::MultiScale) p.multiscale(in.view(), 1000.f);
     if (stage == Stage::Direction) p.direction(in.view());
     if (stage == Stage::Filter) p.filter(in.view(), out.view(), 1000.f);
+    if (stage == Stage::All) p.run(in.view(), out.view(), 1000.f);
     synchronize(d);
   }
 }
@@ -50,14 +52,17 @@ void bilateral_transfers(benchmark::State& state, Device d) {
 }
 
 T3D_BENCH_REGISTER(depth)() {
-  bench::register_on_devices("depth/msda_multiscale_640x480",
+  namespace n = depth::bench_names;
+  bench::register_on_devices(n::kMsdaMultiscale,
                              [](benchmark::State& s, Device d) { msda_stage(s, d, Stage::MultiScale); });
-  bench::register_on_devices("depth/msda_direction_640x480",
+  bench::register_on_devices(n::kMsdaDirection,
                              [](benchmark::State& s, Device d) { msda_stage(s, d, Stage::Direction); });
-  bench::register_on_devices("depth/msda_filter_640x480",
+  bench::register_on_devices(n::kMsdaFilter,
                              [](benchmark::State& s, Device d) { msda_stage(s, d, Stage::Filter); });
-  bench::register_on_devices("depth/msda_total_transfers_640x480", msda_total_transfers);
-  bench::register_on_devices("depth/bilateral_kinfu_transfers_640x480", bilateral_transfers);
+  bench::register_on_devices(n::kMsdaStages,
+                             [](benchmark::State& s, Device d) { msda_stage(s, d, Stage::All); });
+  bench::register_on_devices(n::kMsdaTransfers, msda_total_transfers);
+  bench::register_on_devices(n::kBilateralTransfers, bilateral_transfers);
   return true;
 }();
 }  // namespace

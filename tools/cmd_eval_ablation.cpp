@@ -10,6 +10,7 @@
 #include "baselines/filter_methods.h"
 #include "command_registry.h"
 #include "core/errors.h"
+#include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
 #include "eval/report.h"
 #include "io/sequence_reader.h"
@@ -34,22 +35,12 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-std::string cell(const nlohmann::json& m, const char* key) {
-  if (!m.contains(key) || m[key].is_null()) return "-";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(2) << m[key].get<double>();
-  return o.str();
-}
 
 void run(const AblationArgs& a) {
   using namespace t3d;
   const auto variants = split(a.variants);
   if (variants.empty()) throw UsageError("--variants: empty list");
-  for (const auto& v : variants) {
-    t3d::depth::ParamMap p;
-    const std::string base = baselines::split_method_alias(v, &p);
-    if (base != "none") baselines::make_filter(v, {}, Device::CPU);  // UsageError if bad
-  }
+  for (const auto& v : variants) eval::check_method_name(v);  // UsageError if bad
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   const Device device = a.backend == "cuda" ? Device::CUDA : Device::CPU;
   if (device == Device::CUDA) require_device(device);
@@ -70,47 +61,10 @@ void run(const AblationArgs& a) {
 
   // Markdown: per sequence and variant "rmse_mm (ratio to bilateral-kinfu)" and the edge RMSE;
   // last row the mean ratio over the sequences with a surface RMSE.
+  std::vector<std::pair<std::string, nlohmann::json>> rows;
+  for (const auto& in : a.in) rows.emplace_back(in.substr(in.find_last_of('/') + 1), seqs[in]);
   std::ostringstream md;
-  md << "| sequence |";
-  for (const auto& v : variants) md << " " << v << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < variants.size(); ++i) md << "---|";
-  md << "\n";
-  std::vector<double> ratio_sum(variants.size(), 0.0);
-  std::vector<int> ratio_n(variants.size(), 0);
-  for (const auto& in : a.in) {
-    const auto& ms = seqs[in]["methods"];
-    const auto& bil = ms.value("bilateral-kinfu", nlohmann::json::object());
-    const bool has_b = bil.contains("rmse_mm") && !bil["rmse_mm"].is_null();
-    md << "| " << in.substr(in.find_last_of('/') + 1) << " |";
-    for (std::size_t i = 0; i < variants.size(); ++i) {
-      const auto& m = ms[variants[i]];
-      md << " " << cell(m, "rmse_mm");
-      if (has_b && m.contains("rmse_mm") && !m["rmse_mm"].is_null()) {
-        const double r = m["rmse_mm"].get<double>() / bil["rmse_mm"].get<double>();
-        std::ostringstream o;
-        o << std::fixed << std::setprecision(3) << r;
-        md << " (" << o.str() << ")";
-        ratio_sum[i] += r;
-        ++ratio_n[i];
-      }
-      if (m.contains("edge_rmse_mm") && !m["edge_rmse_mm"].is_null())
-        md << "; edge " << cell(m, "edge_rmse_mm");
-      md << " |";
-    }
-    md << "\n";
-  }
-  md << "| **mean ratio** |";
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    if (ratio_n[i] == 0) {
-      md << " - |";
-      continue;
-    }
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(3) << ratio_sum[i] / ratio_n[i];
-    md << " **" << o.str() << "** |";
-  }
-  md << "\n";
+  md << eval::ablation_markdown(rows, variants);
   result["markdown"] = md.str();
   eval::write_result_json(a.json, result, a.force);
   if (!a.md.empty()) {

@@ -3,6 +3,7 @@
 
 #include "command_registry.h"
 #include "core/errors.h"
+#include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
 #include "eval/report.h"
 #include "io/output_dir.h"
@@ -31,13 +32,13 @@ void run(const EvalFilterArgs& a) {
   eval::FilterEvalOptions o;
   o.methods = a.methods.empty() ? eval::available_methods() : split_list(a.methods);
   if (o.methods.empty()) throw UsageError("--methods: empty list");
-  const auto known = eval::available_methods();
-  for (const auto& m : o.methods)
-    if (std::find(known.begin(), known.end(), m) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw UsageError("--methods: unknown method '" + m + "' (known: " + list + ")");
+  for (const auto& m : o.methods) {
+    try {
+      eval::check_method_name(m);  // a known method or an alias "method:k=v[:k=v]"
+    } catch (const UsageError& e) {
+      throw UsageError(std::string("--methods: ") + e.what());
     }
+  }
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   if (a.plane_rank < 0) throw UsageError("--plane-rank must be >= 0");
   o.surface = a.surface;
@@ -71,7 +72,7 @@ void setup(CLI::App& app) {
   app.add_option("--in", a->in, "input sequence (native folder, TUM folder, image pairs, ...)")
       ->required();
   app.add_option("--format", a->format, "input format (auto, tele3d, tum, nyu, sun, pcl, pairs)");
-  app.add_option("--methods", a->methods, "comma-separated filter methods (default: all)");
+  app.add_option("--methods", a->methods, "comma-separated filter methods or aliases method:k=v[:k=v] (default: all)");
   app.add_option("--roi", a->roi,
                  "region: polygon \"x1,y1;x2,y2;...\" or a mask image (default: ground-truth "
                  "object, else the largest plane)");

@@ -16,6 +16,8 @@ std::vector<OptionSpec> MsdaOptions::specs() {
       {"t_cov", 1.0, 0.01, 100,
        "covariance threshold in quantization steps: scale i usable if sqrt(Sigma_i) <= t_cov*step"},
       {"min_support", 0.5, 0.05, 1, "measured fraction of a window needed to use that scale"},
+      {"fill_balance", 0.25, 0, 1.5,
+       "holes filled only if the centroid of the window's measured pixels is within fill_balance*r of the hole (>=1.5: off)"},
       {"sigma_d", 9, 0.01, 10000, "range sigma f_d (thesis 9): mm at depth sigma_d_ref_m"},
       {"sigma_d_ref_m", 1.0, 0, 20,
        "depth (m) at which sigma_d is in mm; sigma scales with the step (z/ref)^2; 0 = fixed"},
@@ -58,6 +60,7 @@ MsdaOptions MsdaOptions::from(const ParamMap& params) {
   o.t_con = float(v["t_con"]);
   o.t_cov = float(v["t_cov"]);
   o.min_support = float(v["min_support"]);
+  o.fill_balance = float(v["fill_balance"]);
   o.sigma_d = float(v["sigma_d"]);
   o.sigma_d_ref_m = float(v["sigma_d_ref_m"]);
   o.sigma_e = float(v["sigma_e"]);
@@ -132,6 +135,7 @@ void MsdaPipeline::multiscale(ImageView<const std::uint16_t> depth, float depth_
   p.t_con = opt_.t_con;
   p.t_cov = opt_.t_cov;
   p.min_support = opt_.min_support;
+  p.fill_balance = opt_.fill_balance;
   p.multiscale = opt_.multiscale;
   p.model.inv_scale_fb8 =
       float(1.0 / (double(depth_scale) * opt_.subpixel * opt_.focal_px * opt_.baseline_m));

@@ -5,6 +5,7 @@ target_sources(tele3d_eval PRIVATE surface_fit.cpp filter_metrics.cpp shaded_mes
 target_sources(tele3d_eval PRIVATE filter_region.cpp filter_eval.cpp filter_factory.cpp
                                    filter_util.cpp)  # filtereval
 target_sources(tele3d_eval PRIVATE filter_reproduce.cpp)  # filtereval
+target_sources(tele3d_eval PRIVATE filter_ablation.cpp)  # depth3
 target_link_libraries(tele3d_eval PUBLIC tele3d_baselines tele3d_datasets)  # filtereval
 set_source_files_properties(filter_util.cpp PROPERTIES
   COMPILE_DEFINITIONS "TELE3D_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")  # filtereval: scripts/

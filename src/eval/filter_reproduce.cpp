@@ -5,12 +5,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "baselines/filter_methods.h"
 #include "core/errors.h"
 #include "datasets/generator.h"
+#include "depth/bench_names.h"
 #include "depth/msda.h"
+#include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
 #include "eval/report.h"
 #include "io/environment.h"
@@ -130,57 +133,12 @@ double time_filter(const std::string& method, const Frame& f, Device device, int
   return median(t);
 }
 
-// GPU benchmark results from another machine: Google Benchmark JSON (tele3d_bench
-// --benchmark_format=json) or a timing.json written by this command on a CUDA machine.
-json load_gpu_results(const fs::path& dir) {
-  json found = {{"files", json::array()}, {"entries", json::array()}};
-  std::error_code ec;
-  if (dir.empty() || !fs::is_directory(dir, ec)) return found;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& p : files) {
-    std::ifstream f(p);
-    json j = json::parse(f, nullptr, false);
-    if (j.is_discarded()) continue;
-    if (j.contains("timing") && j["timing"].contains("gpu") && j["timing"]["gpu"].is_object()) {
-      found["files"].push_back(p.filename().string());
-      found["timing"] = j["timing"]["gpu"];
-      found["device"] = j.value("/env/gpu"_json_pointer, std::string());
-    }
-    if (j.contains("benchmarks") && j["benchmarks"].is_array()) {
-      found["files"].push_back(p.filename().string());
-      for (const auto& b : j["benchmarks"]) {
-        const std::string name = b.value("name", "");
-        if (name.find("/cuda") == std::string::npos) continue;
-        double t = b.value("real_time", NAN);
-        const std::string unit = b.value("time_unit", "ns");
-        t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
-        found["entries"].push_back({{"name", name}, {"ms", t}, {"file", p.filename().string()}});
-      }
-      if (j.contains("context")) found["context"] = j["context"];
-    }
-  }
-  return found;
-}
-
-// First GPU benchmark entry whose lower-cased name contains all `keys`.
-json gpu_entry(const json& gpu, std::vector<std::string> keys) {
-  for (const auto& e : gpu["entries"]) {
-    std::string n = e["name"].get<std::string>();
-    std::transform(n.begin(), n.end(), n.begin(), ::tolower);
-    bool all = true;
-    for (const auto& k : keys) all &= n.find(k) != std::string::npos;
-    if (all) return e["ms"];
-  }
-  return nullptr;
-}
-
 fs::path default_data_dir() {
   if (const char* e = std::getenv("TELE3D_DATA")) return e;
   return "../shared/data";
 }
+
+constexpr const char* kTumPartitionRoi = "355,15;565,15;565,95;460,95;460,140;355,140";
 
 std::vector<Case> build_cases(const fs::path& data, bool quick) {
   const std::vector<std::string> methods =
@@ -213,7 +171,7 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
   synth_case("actor-1", "edge", "actor-1", {}, 120, "depth discontinuities: person before a wall");
 
   auto real_case = [&](std::string name, fs::path path, std::string format, int frames,
-                       int plane_rank, std::string note) {
+                       int plane_rank, std::string note, std::string roi = "") {
     Case c;
     c.name = name;
     c.group = "real";
@@ -226,6 +184,7 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
     c.eval.methods = methods;
     c.eval.frames = frames;
     c.eval.plane_rank = plane_rank;
+    c.eval.roi = roi;
     c.eval.write_meshes = name == "walls_seq" || name == "tum_office-plane0";
     cases.push_back(std::move(c));
   };
@@ -234,8 +193,12 @@ std::vector<Case> build_cases(const fs::path& data, bool quick) {
             "largest plane found by RANSAC (intrinsics assumed 525/525/319.5/239.5)");
   real_case("tum_office-plane0", real / "tum_office", "auto", 1, 0,
             "largest plane found automatically");
+  // The partition board of tum_office as a stated ROI (depth-image pixels): the automatic second
+  // plane came out as two strips of the board (quantization bands). Chosen by eye on the depth and
+  // colour images: the board right of the bottle hole (x ~330-345) and above the desk and bag, left
+  // of the far background seen past the board's right end (x >= 575).
   real_case("tum_office-plane1", real / "tum_office", "auto", 1, 1,
-            "second largest plane found automatically");
+            "partition board, stated ROI polygon " + std::string(kTumPartitionRoi), kTumPartitionRoi);
   real_case("primesense_pcl", real / "primesense_pcl", "auto", quick ? 1 : 3, 0, "largest plane");
   real_case("nyu_raw", real / "nyu_raw", "auto", 1, 0, "largest plane");
   return cases;
@@ -250,6 +213,51 @@ std::string tum_plane_role(const json& r) {
 }
 
 }  // namespace
+
+// GPU benchmark results from another machine: Google Benchmark JSON (tele3d_bench
+// --benchmark_format=json) or a timing.json written by this command on a CUDA machine.
+json load_gpu_results(const fs::path& dir) {
+  json found = {{"files", json::array()}, {"entries", json::array()}};
+  std::error_code ec;
+  if (dir.empty() || !fs::is_directory(dir, ec)) return found;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& p : files) {
+    std::ifstream f(p);
+    json j = json::parse(f, nullptr, false);
+    if (j.is_discarded()) continue;
+    if (j.contains("timing") && j["timing"].contains("gpu") && j["timing"]["gpu"].is_object()) {
+      found["files"].push_back(p.filename().string());
+      found["timing"] = j["timing"]["gpu"];
+      found["device"] = j.value("/env/gpu"_json_pointer, std::string());
+    }
+    if (j.contains("benchmarks") && j["benchmarks"].is_array()) {
+      found["files"].push_back(p.filename().string());
+      for (const auto& b : j["benchmarks"]) {
+        const std::string name = b.value("name", "");
+        if (name.find("/cuda") == std::string::npos) continue;
+        double t = b.value("real_time", std::numeric_limits<double>::quiet_NaN());  // not NAN: a float
+        const std::string unit = b.value("time_unit", "ns");
+        t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
+        found["entries"].push_back({{"name", name}, {"ms", t}, {"file", p.filename().string()}});
+      }
+      if (j.contains("context")) found["context"] = j["context"];
+    }
+  }
+  return found;
+}
+
+json gpu_entry(const json& gpu, const std::string& bench_name) {
+  const std::string want = bench_name + "/cuda";
+  for (const auto& e : gpu["entries"]) {
+    const std::string n = e["name"].get<std::string>();
+    // "<name>/cuda", optionally followed by Google Benchmark's suffixes ("/real_time", ...)
+    if (n == want || n.rfind(want + "/", 0) == 0) return e["ms"];
+  }
+  return nullptr;
+}
 
 std::unique_ptr<io::SequenceReader> synthetic_sequence(const std::string& preset, int frames,
                                                        const std::map<std::string, std::string>& params,
@@ -293,6 +301,31 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     results[c.name] = r;
   }
 
+  // ---- ablation (which part of msda earns its place), synthetic cases, first frame ------------
+  const std::vector<std::string>& variants = default_ablation_variants();
+  std::vector<std::pair<std::string, json>> ablation_rows;
+  json ablation_json = json::object();
+  for (const auto& c : cases) {
+    if (c.group == "real" || !results.contains(c.name)) continue;
+    if (o.quick && c.name != "thesis-wall-1.0" && c.name != "room") continue;
+    FilterEvalOptions ao = c.eval;
+    ao.methods = variants;
+    ao.frames = 1;
+    ao.write_meshes = false;
+    ao.figure_methods.clear();
+    auto seq = c.open();
+    json r = evaluate_filters(*seq, default_method_factory(), ao);
+    ablation_rows.emplace_back(c.name, r);
+    ablation_json[c.name] = r["methods"];
+  }
+  std::ostringstream abl;
+  abl << "## Ablation: msda with each part switched off\n\n"
+      << "RMSE (mm) of the fit residual in the case's region, (ratio to bilateral-kinfu), and the "
+         "edge-band RMSE where the scene has depth edges; first frame of each synthetic case, CPU. "
+         "`msda:k=v` is msda with option k set to v (`direction=0`: f_e = 1; `multiscale=0`: the "
+         "largest window everywhere; `slope=0`: the literal range kernel on D(q)).\n\n"
+      << ablation_markdown(ablation_rows, variants);
+
   // ---- timing (Tables 3.1 and 3.2) ------------------------------------------------------------
   const int reps = o.quick ? 2 : 5;
   json timing = {{"cpu", json::object()}, {"gpu", nullptr}};
@@ -323,7 +356,7 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
   const std::string gpu_name = gpu_here ? cuda_device_name()
                                : gpu_file.contains("device") ? gpu_file["device"].get<std::string>()
                                                              : std::string();
-  auto gpu_cell = [&](const char* timing_key, std::vector<std::string> bench_keys) -> std::string {
+  auto gpu_cell = [&](const char* timing_key, const std::string& bench_name) -> std::string {
     if (timing["gpu"].is_object()) {
       const json& st = timing["gpu"]["msda_stages"];
       if (st.contains(timing_key)) return f2(st[timing_key], 3);
@@ -335,7 +368,7 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
         return f2(g["msda_stages"][timing_key], 3);
       if (g.contains(timing_key)) return f2(g[timing_key], 3);
     }
-    const json e = gpu_entry(gpu_file, bench_keys);
+    const json e = gpu_entry(gpu_file, bench_name);
     if (e.is_number()) return f2(e, 3);
     return "not measured on this machine";
   };
@@ -348,17 +381,17 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
       << (gpu_here ? " (measured in this run)" : gpu_file["files"].empty() ? "" : " (from " + gpu_dir.string() + ")")
       << "\n\n| stage | CPU (ms) | GPU (ms) | thesis CPU (ms) | thesis GPU, GTX 580 (ms) |\n|---|---|---|---|---|\n"
       << "| multi-scale analysis | " << f2(cs.value("multiscale_ms", json()), 2) << " | "
-      << gpu_cell("multiscale_ms", {"msda", "multiscale"}) << " | 26968 | 3.3209 |\n"
+      << gpu_cell("multiscale_ms", depth::bench_names::kMsdaMultiscale) << " | 26968 | 3.3209 |\n"
       << "| direction-aware analysis | " << f2(cs.value("direction_ms", json()), 2) << " | "
-      << gpu_cell("direction_ms", {"msda", "direction"}) << " | 16825 | 0.5780 |\n"
+      << gpu_cell("direction_ms", depth::bench_names::kMsdaDirection) << " | 16825 | 0.5780 |\n"
       << "| data filtering | " << f2(cs.value("filtering_ms", json()), 2) << " | "
-      << gpu_cell("filtering_ms", {"msda", "filter"}) << " | 4121 | 5.1491 |\n"
+      << gpu_cell("filtering_ms", depth::bench_names::kMsdaFilter) << " | 4121 | 5.1491 |\n"
       << "| total (device-resident) | " << f2(cs.value("total_ms", json()), 2) << " | "
-      << gpu_cell("total_ms", {"msda", "stages"}) << " | 47914 | 9.0480 |\n\n"
+      << gpu_cell("total_ms", depth::bench_names::kMsdaStages) << " | 47914 | 9.0480 |\n\n"
       << "Whole filter with upload and download: CPU msda " << f2(timing["cpu"].value("msda_ms", json()), 2)
       << " ms, CPU bilateral-kinfu " << f2(timing["cpu"].value("bilateral-kinfu_ms", json()), 2)
       << " ms; GPU msda " << [&] {
-           const std::string c = gpu_cell("msda_ms", {"msda", "transfers"});
+           const std::string c = gpu_cell("msda_ms", depth::bench_names::kMsdaTransfers);
            return c.find("not measured") == std::string::npos ? c + " ms" : c;
          }() << ".\n";
   t32 << "## Table 3.2: bilateral filter vs msda, time per frame (ms)\n\n"
@@ -372,8 +405,8 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     auto ms = [&](const char* k) { return m.contains(k) ? f2(m[k]["ms_per_frame"], 2) : "n/a"; };
     // Per-case GPU times only when measured here (same frame size for all cases: 640x480).
     t32 << "| " << n << " | " << ms("bilateral-kinfu") << " | " << ms("msda") << " | "
-        << gpu_cell("bilateral-kinfu_ms", {"bilateral", "kinfu"}) << " | "
-        << gpu_cell("msda_ms", {"msda", "transfers"}) << " |\n";
+        << gpu_cell("bilateral-kinfu_ms", depth::bench_names::kBilateralTransfers) << " | "
+        << gpu_cell("msda_ms", depth::bench_names::kMsdaTransfers) << " |\n";
   }
   t32 << "\nThesis (GTX 580, GPU): bilateral 2.9961-3.0634 ms, msda 8.6158-10.1719 ms.\n";
 
@@ -486,11 +519,12 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
      << "Machine: " << cpu_name << "; GPU: " << (gpu_name.empty() ? "none" : gpu_name) << ".\n\n"
      << "Metrics: per method, the surface (plane by RANSAC + orthogonal least squares, cylinder by "
         "Ceres with a Huber loss) is fitted to that method's points of the region (ground-truth "
-        "object on synthetic data, automatically found plane on real frames); `rmse_mm` is the RMS "
+        "object on synthetic data, automatically found plane on real frames, except the partition of "
+        "tum_office: a stated ROI, the polygon `" << kTumPartitionRoi << "` in depth pixels); `rmse_mm` is the RMS "
         "orthogonal residual over all region points. In brackets: RMS orthogonal distance to the "
         "exact ground-truth surface. Per-case JSON/CSV/PNG in `cases/`.\n\n"
      << chk.str() << "\n" << passed << " of " << checks.size() << " targets pass.\n\n"
-     << cmp.str() << "\n" << t31.str() << "\n" << t32.str() << "\n";
+     << cmp.str() << "\n" << abl.str() << "\n" << t31.str() << "\n" << t32.str() << "\n";
   if (!skipped_cases.empty()) {
     md << "## Cases skipped\n\n";
     for (const auto& s : skipped_cases)
@@ -507,11 +541,13 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     a << t31.str();
     std::ofstream b(out / "table_3_2.md");
     b << t32.str();
+    std::ofstream ab(out / "ablation.md");
+    ab << abl.str();
   }
   json summary = {{"task", "reproduce-filter"}, {"quick", o.quick}, {"checks", checks},
                   {"cases", json::array()}, {"skipped_cases", skipped_cases},
                   {"figures_skipped", figures_skipped}, {"timing", timing},
-                  {"gpu_results", gpu_file}};
+                  {"gpu_results", gpu_file}, {"ablation", {{"variants", variants}, {"cases", ablation_json}}}};
   for (const auto& [name, r] : results.items()) summary["cases"].push_back(name);
   write_result_json(out / "summary.json", summary, false);
   out.commit();

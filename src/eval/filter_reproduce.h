@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "io/sequence_reader.h"
 
 namespace t3d::eval {
@@ -25,5 +27,13 @@ nlohmann::json reproduce_filter(const ReproduceFilterOptions& options);
 std::unique_ptr<io::SequenceReader> synthetic_sequence(const std::string& preset, int frames,
                                                        const std::map<std::string, std::string>& params = {},
                                                        std::uint64_t seed = 1);
+
+// GPU timings from another machine, read from every *.json of `dir`: Google Benchmark JSON
+// (tele3d_bench --benchmark_format=json; entries whose name has "/cuda", times in ms) or a
+// timing.json written by this command on a CUDA machine. {"files", "entries", ["timing", "device"]}.
+nlohmann::json load_gpu_results(const std::filesystem::path& dir);
+// The time (ms) of benchmark `bench_name` (depth/bench_names.h) on CUDA in load_gpu_results()'
+// output, or null.
+nlohmann::json gpu_entry(const nlohmann::json& gpu, const std::string& bench_name);
 
 }  // namespace t3d::eval

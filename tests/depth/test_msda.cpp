@@ -96,6 +96,41 @@ TEST_P(Msda, FillsHolesInsideSurfaces) {
   EXPECT_EQ(out(5, 45), 0);
 }
 
+// A step edge (foreground 1200 mm everywhere but the quadrant x >= W/2, y >= H/2, background
+// 1500 mm there) with a 4-px hole band on the background side along both edges of the quadrant
+// (the Kinect shadow; at its corner the foreground surrounds the hole on three sides) and a 4-px
+// band inside the flat foreground. Holes inside a surface are filled with that surface; holes
+// beside the discontinuity must neither take the foreground's depth (the truth there is the
+// background) nor anything between the two sides: they stay holes or take the background.
+TEST_P(Msda, FillsHoleBandOnlyInsideSurface) {
+  auto fg_at = [](int x, int y) { return x < W / 2 || y < H / 2; };
+  auto z = [&](int x, int y) { return fg_at(x, y) ? 1200.0 : 1500.0; };
+  auto raw = test::render(W, H, z, 0.0);
+  auto shadow = [&](int x, int y) {
+    return !fg_at(x, y) && (x < W / 2 + 4 || y < H / 2 + 4);
+  };
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (shadow(x, y) || (x >= 20 && x < 24)) raw(x, y) = 0;
+  MsdaPipeline pipe(MsdaOptions{}, device());
+  const auto out = run_msda(raw, device(), {}, &pipe);
+  const auto labels = pipe.labels().to(Device::CPU);
+  const double fg = test::quantize_mm(1200.0), bg = test::quantize_mm(1500.0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double v = out(x, y);
+      ASSERT_TRUE(v < 1230 || v > 1470) << "value between the sides " << v << " at " << x << "," << y;
+      if (shadow(x, y))
+        ASSERT_TRUE(v == 0 || std::abs(v - bg) <= test::step_mm(bg))
+            << "shadow pixel filled with " << v << " at " << x << "," << y;
+    }
+  for (int y = 15; y < H / 2 - 15; ++y)
+    for (int x = 20; x < 24; ++x) {
+      EXPECT_EQ(labels(x, y), depth::kLabelFilled) << x << "," << y;
+      EXPECT_LE(std::abs(out(x, y) - fg), test::step_mm(fg)) << x << "," << y;
+    }
+}
+
 // A quantized ramp along a known direction: the structure-tensor e1 must align with the
 // analytic gradient direction (the stripes run perpendicular to it).
 TEST_P(Msda, EigenvectorsFollowRampDirection) {

@@ -78,3 +78,23 @@ TEST_F(EvalFilterCli, ExitCodes) {
   EXPECT_EQ(run("eval filter --in " + seq + " --methods none --roi /nonexistent.png --json " + out), 3);
   EXPECT_FALSE(fs::exists(out));  // no partial output from failed runs
 }
+
+// Method aliases "method:k=v" are accepted (each evaluated under its own name); malformed aliases
+// and unknown options are usage errors.
+TEST_F(EvalFilterCli, AcceptsMethodAliases) {
+  const std::string seq = (dir_ / "seq").string();
+  const auto json = dir_ / "alias.json";
+  ASSERT_EQ(run("eval filter --in " + seq + " --methods msda,msda:direction=0:slope=0 --json " +
+                json.string()),
+            0);
+  std::ifstream f(json);
+  const auto j = nlohmann::json::parse(f);
+  ASSERT_TRUE(j["methods"].contains("msda:direction=0:slope=0"));
+  EXPECT_TRUE(j["methods"]["msda:direction=0:slope=0"]["rmse_mm"].is_number());
+  const std::string out = (dir_ / "bad.json").string();
+  EXPECT_EQ(run("eval filter --in " + seq + " --methods msda:no_such_option=1 --json " + out), 2);
+  EXPECT_EQ(run("eval filter --in " + seq + " --methods msda:direction --json " + out), 2);
+  EXPECT_EQ(run("eval filter --in " + seq + " --methods msda:direction=7 --json " + out), 2);
+  EXPECT_EQ(run("eval filter --in " + seq + " --methods none:x=1 --json " + out), 2);
+  EXPECT_FALSE(fs::exists(out));
+}

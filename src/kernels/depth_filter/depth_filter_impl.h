@@ -182,6 +182,7 @@ struct MsdaScaleParams {
   float t_con;               // conformity: |D - mu| <= t_con * sqrt(var + step^2 / 12)
   float t_cov;               // covariance: sqrt(var) <= t_cov * step
   float min_support;         // valid fraction of the window needed to use a scale
+  float fill_balance;        // holes: max centroid offset of the support, fraction of r (1 = off)
   bool multiscale;           // false: every pixel takes the largest scale (ablation)
   StepModel model;
 };
@@ -221,7 +222,17 @@ struct MultiScale {
       small_mu = f.mu;
       have_small = true;
       const double tc = double(P.t_cov) * q;
-      const bool cov_ok = f.var <= tc * tc || !P.multiscale;
+      bool cov_ok = f.var <= tc * tc || !P.multiscale;
+      // A hole is filled only from support that surrounds it ("NMD pixels inside surfaces"):
+      // the centroid of the window's valid pixels within fill_balance * r of the pixel. Support
+      // on one side only (the hole band beside a depth edge, where a smaller window sees just
+      // one of the two surfaces) would extrapolate that surface across the discontinuity; support
+      // on both sides of an edge fails t_cov. Exact integers, compared in double.
+      if (!valid && cov_ok) {
+        const double su = double(m.x - m.n * (long long)x), sv = double(m.y - m.n * (long long)y);
+        const double lim = double(P.fill_balance) * double(r) * double(m.n);
+        cov_ok = su * su + sv * sv <= lim * lim;
+      }
       if (cov_ok && best < 0) {
         best = i;
         best_mu = f.mu;
