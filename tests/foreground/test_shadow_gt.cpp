@@ -1,0 +1,56 @@
+// Shadow detection against an independent oracle: the synthetic sensor's ground-truth NMD
+// labels (projector shadow, traced from the projector, label 1) on actor-1 frames with the
+// person in view. Yu's literal rule (edge_search_px 0) against the default edge search.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/ground_truth.h"
+#include "datasets/generator.h"
+#include "matting/preprocess.h"
+
+using namespace t3d;
+
+namespace {
+struct PR {
+  double tp = 0, fp = 0, fn = 0;
+  double p() const { return tp / (tp + fp); }
+  double r() const { return tp / (tp + fn); }
+  double f() const { return 2 * p() * r() / (p() + r()); }
+};
+}  // namespace
+
+TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
+  synth::GenOptions g;
+  g.frames = 120;
+  auto gen = synth::make_generator("actor-1", g);
+  const SequenceInfo& info = gen->info();
+  const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale};
+  PR yu, ours;
+  for (int i : {80, 95, 110}) {
+    synth::SynthFrame f;
+    gen->render(i, f, {true, false, false});
+    ASSERT_FALSE(f.gt.nmd_label.empty());
+    for (int search : {0, 2}) {
+      matting::PreprocessOptions o;
+      o.edge_search_px = search;
+      o.temporal = false;
+      Image<std::uint16_t> filled;
+      Image<std::uint8_t> cls;
+      matting::Preprocessor(o).process(nullptr, f.frame, nullptr, geo, filled, cls);
+      PR& c = search ? ours : yu;
+      for (std::size_t k = 0; k < cls.size(); ++k) {
+        if (f.frame.depth.data()[k] != 0) continue;
+        const bool p = cls.data()[k] == kClassShadow, t = f.gt.nmd_label.data()[k] == kNmdShadow;
+        c.tp += p && t;
+        c.fp += p && !t;
+        c.fn += !p && t;
+      }
+    }
+  }
+  std::cout << "Yu: P " << yu.p() << " R " << yu.r() << "; edge search 2: P " << ours.p() << " R "
+            << ours.r() << "\n";
+  ASSERT_GT(yu.tp + yu.fn, 1000) << "the frames must show projector shadows";
+  EXPECT_GT(ours.r(), yu.r() + 0.02);
+  EXPECT_GT(ours.f(), yu.f());
+}
