@@ -16,7 +16,7 @@ std::vector<OptionSpec> MsdaOptions::specs() {
       {"t_cov", 1.0, 0.01, 100,
        "covariance threshold in quantization steps: scale i usable if sqrt(Sigma_i) <= t_cov*step"},
       {"min_support", 0.5, 0.05, 1, "measured fraction of a window needed to use that scale"},
-      {"fill_balance", 0.25, 0, 1.5,
+      {"fill_balance", 0.1, 0, 1.5,
        "holes filled only if the centroid of the window's measured pixels is within fill_balance*r of the hole (>=1.5: off)"},
       {"sigma_d", 9, 0.01, 10000, "range sigma f_d (thesis 9): mm at depth sigma_d_ref_m"},
       {"sigma_d_ref_m", 1.0, 0, 20,

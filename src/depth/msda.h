@@ -19,7 +19,7 @@ struct MsdaOptions {
   float t_con = 3.0f;        // conformity: |D-mu_i| <= t_con * sqrt(Sigma_i + step^2/12)
   float t_cov = 1.0f;        // covariance: sqrt(Sigma_i) <= t_cov * step (step = z^2/(8fb))
   float min_support = 0.5f;  // fraction of a window that must be measured to use that scale
-  float fill_balance = 0.25f;  // holes filled only if their support's centroid is within this * r
+  float fill_balance = 0.1f;  // holes filled only if their support's centroid is within this * r
   float sigma_d = 9.f;       // thesis: 9; mm at depth sigma_d_ref_m, scaled with the step
   float sigma_d_ref_m = 1.f; // depth (m) where sigma_d holds in mm; 0 = fixed mm at all depths
   float sigma_e = 30.f;      // thesis: 30; degrees of angular deviation

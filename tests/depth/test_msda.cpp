@@ -120,9 +120,10 @@ TEST_P(Msda, FillsHoleBandOnlyInsideSurface) {
     for (int x = 0; x < W; ++x) {
       const double v = out(x, y);
       ASSERT_TRUE(v < 1230 || v > 1470) << "value between the sides " << v << " at " << x << "," << y;
-      if (shadow(x, y))
+      if (shadow(x, y)) {
         ASSERT_TRUE(v == 0 || std::abs(v - bg) <= test::step_mm(bg))
             << "shadow pixel filled with " << v << " at " << x << "," << y;
+      }
     }
   for (int y = 15; y < H / 2 - 15; ++y)
     for (int x = 20; x < 24; ++x) {
