@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <deque>
+#include <stdexcept>
+#include <string>
 
 #include "baselines/matting_freecam.h"
 #include "baselines/matting_info_flow.h"
@@ -57,7 +59,7 @@ class ClosedForm : public MatteMethod {
 
 class Temporal : public MatteMethod {
  public:
-  explicit Temporal(Device d) : device_(d) {}
+  Temporal(Device d, const TemporalMattingOptions& o) : device_(d), tm_(o) {}
   std::vector<MatteOutput> push(const Frame& raw, const matting::ForegroundResult& r) override {
     const auto t0 = Clock::now();
     // Background-learning frames start a new sequence for the matting (no history across them).
@@ -143,6 +145,45 @@ class InfoFlow : public MatteMethod {
   }
 };
 
+// "temporal:key=value:key=value" (or ',' is taken by --methods, so ':' separates the options).
+TemporalMattingOptions temporal_options(const std::string& spec) {
+  TemporalMattingOptions o;
+  std::size_t pos = spec.find(':');
+  while (pos != std::string::npos) {
+    const std::size_t next = spec.find(':', pos + 1);
+    const std::string kv = spec.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("matting method '" + spec + "': expected key=value, got '" + kv + "'");
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    double val = 0;
+    try {
+      std::size_t used = 0;
+      val = std::stod(v, &used);
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::exception&) {
+      throw UsageError("matting method '" + spec + "': '" + v + "' is not a number");
+    }
+    if (k == "previous_alpha_weight") o.previous_alpha_weight = val;
+    else if (k == "tol") o.tol = val;
+    else if (k == "max_iter") o.max_iter = int(val);
+    else if (k == "margin") o.margin = int(val);
+    else if (k == "max_margin") o.max_margin = int(val);
+    else if (k == "search_radius") o.search_radius = int(val);
+    else if (k == "neighbours") o.neighbours = int(val);
+    else if (k == "knn_epsilon") o.knn_epsilon = val;
+    else if (k == "knn_weight") o.knn_weight = val;
+    else if (k == "warm_start") o.warm_start = val != 0;
+    else if (k == "feature_blur") o.feature_blur = val != 0;
+    else
+      throw UsageError("matting method '" + spec + "': unknown option '" + k +
+                       "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
+                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur)");
+    pos = next;
+  }
+  validate(o);
+  return o;
+}
+
 }  // namespace
 
 const std::vector<std::string>& matte_method_names() {
@@ -153,11 +194,13 @@ const std::vector<std::string>& matte_method_names() {
 std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device device) {
   if (name == "bgsub") return std::make_unique<BgSub>();
   if (name == "closed-form") return std::make_unique<ClosedForm>(device);
-  if (name == "temporal") return std::make_unique<Temporal>(device);
+  if (name == "temporal" || name.rfind("temporal:", 0) == 0)
+    return std::make_unique<Temporal>(device, temporal_options(name));
   if (name == "freecam") return std::make_unique<FreeCam>();
   if (name == "info-flow") return std::make_unique<InfoFlow>();
   throw UsageError("unknown matting method '" + name +
-                   "' (temporal, closed-form, bgsub, freecam, info-flow)");
+                   "' (temporal, closed-form, bgsub, freecam, info-flow; temporal:key=value:... "
+                   "sets temporal matting options, e.g. temporal:previous_alpha_weight=0)");
 }
 
 }  // namespace t3d::eval

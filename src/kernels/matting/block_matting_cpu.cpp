@@ -3,6 +3,9 @@
 // stopping rule as block_matting_cuda.cu.
 #include <algorithm>
 #include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/parallel_for_cpu.h"
 #include "kernels/matting/block_matting.h"
@@ -18,15 +21,52 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
 
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
+  auto T0 = std::chrono::steady_clock::now();
+  auto lap = [&](const char* what) {
+    static const bool on = std::getenv("T3D_MATTING_PROFILE") != nullptr;
+    const auto now = std::chrono::steady_clock::now();
+    if (on) std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - T0).count());
+    T0 = now;
+  };
   const int nw = int(plan.windows.size());
   std::vector<int> idx(std::size_t(nw) * kWin);
   std::vector<double> coef(std::size_t(nw) * kWinCoef), prior(std::size_t(nw) * 2);
+  // KNN neighbours once per (frame, pixel), searched over the image: the blocks' extended
+  // rectangles overlap (every pixel lies in ~3 of them), and build_window falls back to the
+  // in-block search wherever a block's rectangle cuts the search window, so the windows are
+  // exactly those of the per-block search (and of the CUDA backend, which searches per window).
+  const int W = alpha.width, H = alpha.height;
+  const std::size_t plane = std::size_t(W) * H;
+  std::vector<int> slot(plane * frames.count, -1);
+  std::vector<int> knn_pixels;  // t * plane + y * W + x
+  for (const WindowDesc& wd : plan.windows)
+    if (wd.kind == kKnn) {
+      int& s = slot[wd.t * plane + std::size_t(wd.y) * W + wd.x];
+      if (s < 0) {
+        s = int(knn_pixels.size());
+        knn_pixels.push_back(int(wd.t * plane + std::size_t(wd.y) * W + wd.x));
+      }
+    }
+  std::vector<KnnHits> hits(knn_pixels.size());
+  const int nk = int(knn_pixels.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int i = 0; i < nk; ++i) {
+    const int t = int(knn_pixels[i] / plane);
+    const int r = int(knn_pixels[i] % plane), y = r / W, x = r % W;
+    int x0, x1, y0, y1;
+    knn_rect(params, nullptr, W, H, x, y, x0, x1, y0, y1);
+    knn_search(frames, params, t, x, y, x0, x1, y0, y1, hits[i]);
+  }
+  lap("knn");
 #pragma omp parallel for schedule(dynamic, 64)
   for (int w = 0; w < nw; ++w) {
     const WindowDesc& wd = plan.windows[w];
+    const KnnHits* cached =
+        wd.kind == kKnn ? &hits[slot[wd.t * plane + std::size_t(wd.y) * W + wd.x]] : nullptr;
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin],
-                 &coef[std::size_t(w) * kWinCoef], &prior[std::size_t(w) * 2]);
+                 &coef[std::size_t(w) * kWinCoef], &prior[std::size_t(w) * 2], cached);
   }
+  lap("windows");
   x.assign(plan.num_vars, 0.0);
   std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
       p(plan.num_vars), ap(plan.num_vars), dinv(plan.num_vars);
@@ -89,6 +129,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     max_res = std::max(max_res, st.relative_residual());
     write_block_alpha(blk, frames, x.data(), alpha);
   }
+  lap("cg");
+  if (std::getenv("T3D_MATTING_PROFILE")) std::fprintf(stderr, "windows %d knn %d vars %d blocks %d maxit %d\n", nw, nk, plan.num_vars, nb, max_it);
   stats.max_iterations = max_it;
   stats.max_rel_residual = max_res;
 }

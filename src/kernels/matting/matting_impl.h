@@ -188,25 +188,100 @@ T3D_HD inline int var_index(const BlockDesc& b, int t, int x, int y) {
 }
 
 // Squared distance of the 5x5 RGB patches around p and q (image borders clamped), exact integer.
+// Stops early once the partial sum reaches `bound` (the sum only grows, so a candidate that
+// cannot enter the k best is rejected the same either way); returns a value >= bound then.
 T3D_HD inline std::int32_t patch_distance(ImageView<const Rgb8> a, int ax, int ay,
-                                          ImageView<const Rgb8> b, int bx, int by) {
+                                          ImageView<const Rgb8> b, int bx, int by,
+                                          std::int32_t bound = 0x7fffffff) {
   std::int32_t acc = 0;
-  for (int dy = -2; dy <= 2; ++dy)
-    for (int dx = -2; dx <= 2; ++dx) {
-      const Rgb8 pa = a(clamp_value(ax + dx, 0, a.width - 1), clamp_value(ay + dy, 0, a.height - 1));
-      const Rgb8 pb = b(clamp_value(bx + dx, 0, b.width - 1), clamp_value(by + dy, 0, b.height - 1));
-      const int r = int(pa.r) - int(pb.r), g = int(pa.g) - int(pb.g), bl = int(pa.b) - int(pb.b);
-      acc += r * r + g * g + bl * bl;
+  const bool interior = ax >= 2 && ay >= 2 && ax + 2 < a.width && ay + 2 < a.height && bx >= 2 &&
+                        by >= 2 && bx + 2 < b.width && by + 2 < b.height;
+  for (int dy = -2; dy <= 2; ++dy) {
+    if (interior) {  // the same sum without the clamps
+      const Rgb8* ra = a.data + std::ptrdiff_t(ay + dy) * a.stride + (ax - 2);
+      const Rgb8* rb = b.data + std::ptrdiff_t(by + dy) * b.stride + (bx - 2);
+      for (int dx = 0; dx < 5; ++dx) {
+        const int r = int(ra[dx].r) - int(rb[dx].r), g = int(ra[dx].g) - int(rb[dx].g),
+                  bl = int(ra[dx].b) - int(rb[dx].b);
+        acc += r * r + g * g + bl * bl;
+      }
+    } else {
+      for (int dx = -2; dx <= 2; ++dx) {
+        const Rgb8 pa = a(clamp_value(ax + dx, 0, a.width - 1), clamp_value(ay + dy, 0, a.height - 1));
+        const Rgb8 pb = b(clamp_value(bx + dx, 0, b.width - 1), clamp_value(by + dy, 0, b.height - 1));
+        const int r = int(pa.r) - int(pb.r), g = int(pa.g) - int(pb.g), bl = int(pa.b) - int(pb.b);
+        acc += r * r + g * g + bl * bl;
+      }
     }
+    if (acc >= bound) return acc;
+  }
   return acc;
+}
+
+// The KNN neighbours of pixel (wx, wy) of frame wt: the k pixels with the smallest patch
+// distance among the candidates (x, y) in [x0, x1] x [y0, y1] of every frame (the pixel itself
+// excluded), in ascending distance, ties to the earlier candidate in the scan order (t, y, x).
+// Writes them to px/py/pt[1..cnt] and returns cnt. Integer distances and a fixed scan order make
+// the result identical on both backends (and whether it is cached or recomputed, see
+// build_window).
+struct KnnHits {
+  int count;
+  short x[kWin - 1], y[kWin - 1];
+  signed char t[kWin - 1];
+};
+
+T3D_HD inline void knn_search(const Frames& f, const SolveParams& p, int wt, int wx, int wy, int x0,
+                              int x1, int y0, int y1, KnnHits& out) {
+  const int k = p.knn < kWin - 1 ? p.knn : kWin - 1;
+  std::int32_t best[kWin - 1];
+  int cnt = 0;
+  const ImageView<const Rgb8> fa = f.feature[wt].data ? f.feature[wt] : f.color[wt];
+  for (int t = 0; t < f.count; ++t) {
+    const ImageView<const Rgb8> fb = f.feature[t].data ? f.feature[t] : f.color[t];
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        if (t == wt && x == wx && y == wy) continue;
+        const std::int32_t bound = cnt == k ? best[k - 1] : 0x7fffffff;
+        const std::int32_t dist = patch_distance(fa, wx, wy, fb, x, y, bound);
+        if (cnt == k && dist >= best[k - 1]) continue;
+        int pos = cnt < k ? cnt : k - 1;  // insertion (stable: equal distances stay earlier)
+        while (pos > 0 && best[pos - 1] > dist) {
+          best[pos] = best[pos - 1];
+          out.x[pos] = out.x[pos - 1];
+          out.y[pos] = out.y[pos - 1];
+          out.t[pos] = out.t[pos - 1];
+          --pos;
+        }
+        best[pos] = dist;
+        out.x[pos] = short(x);
+        out.y[pos] = short(y);
+        out.t[pos] = static_cast<signed char>(t);
+        if (cnt < k) ++cnt;
+      }
+  }
+  out.count = cnt;
+}
+
+// Search rectangle of a KNN window: +-search_radius px around the pixel, clipped to `b`'s
+// extended rectangle (b null: to the image).
+T3D_HD inline void knn_rect(const SolveParams& p, const BlockDesc* b, int w, int h, int x, int y,
+                            int& x0, int& x1, int& y0, int& y1) {
+  const int lx = b ? b->ex : 0, ly = b ? b->ey : 0;
+  const int hx = b ? b->ex + b->ew - 1 : w - 1, hy = b ? b->ey + b->eh - 1 : h - 1;
+  x0 = x - p.search_radius > lx ? x - p.search_radius : lx;
+  x1 = x + p.search_radius < hx ? x + p.search_radius : hx;
+  y0 = y - p.search_radius > ly ? y - p.search_radius : ly;
+  y1 = y + p.search_radius < hy ? y + p.search_radius : hy;
 }
 
 // Builds one window of a block system: its variable indices (idx, -1 where absent) and its
 // Laplacian coefficients. Deterministic on both backends (integer KNN distances, fixed scan order,
-// ties to the earlier candidate).
+// ties to the earlier candidate). `cached` (optional): the KNN neighbours of the window's pixel
+// searched over the whole image (knn_rect with b = null); used only where the block's rectangle
+// does not cut the search rectangle, i.e. where they are exactly what the search would return.
 T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
                                 const SolveParams& p, int* idx, double* coef,
-                                double* prior = nullptr) {
+                                double* prior = nullptr, const KnnHits* cached = nullptr) {
   if (prior) prior[0] = prior[1] = 0.0;
   int px[kWin], py[kWin], pt[kWin];
   int n = 0;
@@ -222,37 +297,25 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
     px[0] = w.x;
     py[0] = w.y;
     pt[0] = w.t;
-    n = 1;
-    const int k = p.knn < kWin - 1 ? p.knn : kWin - 1;
-    std::int32_t best[kWin - 1];
-    int cnt = 0;
-    const int x0 = w.x - p.search_radius > b.ex ? w.x - p.search_radius : b.ex;
-    const int x1 = w.x + p.search_radius < b.ex + b.ew - 1 ? w.x + p.search_radius : b.ex + b.ew - 1;
-    const int y0 = w.y - p.search_radius > b.ey ? w.y - p.search_radius : b.ey;
-    const int y1 = w.y + p.search_radius < b.ey + b.eh - 1 ? w.y + p.search_radius : b.ey + b.eh - 1;
-    for (int t = 0; t < f.count; ++t)
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          if (t == w.t && x == w.x && y == w.y) continue;
-          const ImageView<const Rgb8> fa = f.feature[w.t].data ? f.feature[w.t] : f.color[w.t];
-          const ImageView<const Rgb8> fb = f.feature[t].data ? f.feature[t] : f.color[t];
-          const std::int32_t dist = patch_distance(fa, w.x, w.y, fb, x, y);
-          if (cnt == k && dist >= best[k - 1]) continue;
-          int pos = cnt < k ? cnt : k - 1;  // insertion (stable: equal distances stay earlier)
-          while (pos > 0 && best[pos - 1] > dist) {
-            best[pos] = best[pos - 1];
-            px[1 + pos] = px[pos];
-            py[1 + pos] = py[pos];
-            pt[1 + pos] = pt[pos];
-            --pos;
-          }
-          best[pos] = dist;
-          px[1 + pos] = x;
-          py[1 + pos] = y;
-          pt[1 + pos] = t;
-          if (cnt < k) ++cnt;
-        }
-    n = 1 + cnt;
+    int x0, x1, y0, y1;
+    knn_rect(p, &b, f.color[w.t].width, f.color[w.t].height, w.x, w.y, x0, x1, y0, y1);
+    KnnHits local;
+    const KnnHits* hits = cached;
+    if (hits) {
+      int ix0, ix1, iy0, iy1;
+      knn_rect(p, nullptr, f.color[w.t].width, f.color[w.t].height, w.x, w.y, ix0, ix1, iy0, iy1);
+      if (ix0 != x0 || ix1 != x1 || iy0 != y0 || iy1 != y1) hits = nullptr;
+    }
+    if (!hits) {
+      knn_search(f, p, w.t, w.x, w.y, x0, x1, y0, y1, local);
+      hits = &local;
+    }
+    for (int i = 0; i < hits->count; ++i) {
+      px[1 + i] = hits->x[i];
+      py[1 + i] = hits->y[i];
+      pt[1 + i] = hits->t[i];
+    }
+    n = 1 + hits->count;
   }
   float col[kWin][3];
   for (int i = 0; i < n; ++i) {
