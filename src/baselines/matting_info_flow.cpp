@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>  // before alphamat.hpp, which uses its macros without including it
 #include <opencv2/alphamat.hpp>
+#include <algorithm>
 #include <stdexcept>
 
 namespace t3d::baselines {
@@ -29,8 +30,13 @@ Image<float> info_flow_matte(const Image<Rgb8>& color_in, const Image<std::uint8
   cv::alphamat::infoFlow(bgr, tri, out);  // CV_8U, 0..255
   cv::Mat f;
   out.convertTo(f, CV_32F, out.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
+  // Known trimap pixels keep their label: alphamat's solve only softly constrains them (a known
+  // foreground pixel can come back as 254/255), which would count as error on the known region.
   for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) alpha(x, y) = f.at<float>(y, x);
+    for (int x = 0; x < W; ++x) {
+      const std::uint8_t t = trimap(x, y);
+      if (t != 0 && t != 255) alpha(x, y) = std::min(1.f, std::max(0.f, f.at<float>(y, x)));
+    }
   return alpha;
 }
 

@@ -1,0 +1,134 @@
+// `tele3d eval matte` and `tele3d matte --stages all` from the command line on a small synthetic
+// actor sequence (160x120): outputs present and well formed, exit 2 for bad options, 3 for bad
+// input (missing sequence, no ground-truth alpha), nothing written on failure.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bin() {
+  const char* b = std::getenv("TELE3D_BIN");
+  return b ? b : "tele3d";
+}
+
+int run(const std::string& args, std::string* err = nullptr) {
+  const fs::path log = fs::temp_directory_path() / ("t3d_matte_cli_" + std::to_string(::getpid()) + ".log");
+  const int rc = std::system((bin() + " -q " + args + " 2> " + log.string() + " > /dev/null").c_str());
+  if (err) {
+    std::ifstream f(log);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    *err = ss.str();
+  }
+  fs::remove(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+class CliMatteAlpha : public ::testing::Test {
+ protected:
+  static fs::path seq_, seq_nogt_;
+  static void SetUpTestSuite() {
+    if (!std::getenv("TELE3D_BIN")) return;
+    const std::string tag = std::to_string(::getpid());
+    seq_ = fs::temp_directory_path() / ("t3d_matte_seq_" + tag);
+    seq_nogt_ = fs::temp_directory_path() / ("t3d_matte_seq_nogt_" + tag);
+    // The person enters at frame ~11 at speed 10 after 8 background frames.
+    const std::string synth = "synth --scene actor-1 --width 160 --height 120 --frames 15 "
+                              "--param background_frames=8 --param speed=10 --force --out ";
+    ASSERT_EQ(run(synth + seq_.string()), 0);
+    ASSERT_EQ(run(synth + seq_nogt_.string() + " --no-gt"), 0);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(seq_);
+    fs::remove_all(seq_nogt_);
+  }
+  void SetUp() override {
+    if (!std::getenv("TELE3D_BIN")) GTEST_SKIP() << "TELE3D_BIN not set (run through ctest)";
+  }
+};
+fs::path CliMatteAlpha::seq_, CliMatteAlpha::seq_nogt_;
+
+}  // namespace
+
+TEST_F(CliMatteAlpha, EvalMatteWritesEveryMetricOfEveryMethod) {
+  const fs::path json = fs::temp_directory_path() / ("t3d_matte_eval_" + std::to_string(::getpid()) + ".json");
+  fs::remove(json);
+  std::string err;
+  ASSERT_EQ(run("eval matte --in " + seq_.string() +
+                    " --methods temporal,temporal:previous_alpha_weight=0,closed-form,bgsub --json " +
+                    json.string(), &err), 0) << err;
+  std::ifstream f(json);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j.at("task"), "matte");
+  ASSERT_EQ(j.at("methods").size(), 4u);
+  for (const auto& [name, m] : j.at("methods").items()) {
+    for (const char* k : {"mad", "mse", "grad", "conn", "dtssd", "messddt", "sad_unknown",
+                          "mse_unknown", "f_measure", "ms_per_frame"}) {
+      ASSERT_TRUE(m.contains(k)) << name << " " << k;
+      EXPECT_GE(m.at(k).get<double>(), 0.0) << name << " " << k;
+    }
+    EXPECT_LE(m.at("mad").get<double>(), 1000.0) << name;   // mean |a - g| x 1e3 <= 1e3
+    EXPECT_LE(m.at("f_measure").get<double>(), 1.0) << name;
+    EXPECT_GT(m.at("f_measure").get<double>(), 0.3) << name;  // the person is found at all
+  }
+  EXPECT_TRUE(j.contains("env"));
+  // The existing file is kept without --force.
+  EXPECT_NE(run("eval matte --in " + seq_.string() + " --methods bgsub --json " + json.string()), 0);
+  fs::remove(json);
+}
+
+TEST_F(CliMatteAlpha, EvalMatteExitCodes) {
+  const fs::path json = fs::temp_directory_path() / ("t3d_matte_bad_" + std::to_string(::getpid()) + ".json");
+  fs::remove(json);
+  const std::string in = " --in " + seq_.string() + " --json " + json.string();
+  EXPECT_EQ(run("eval matte" + in + " --methods nonsense"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --methods temporal:bogus=1"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --methods temporal:tol=abc"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --frames -1"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --backend nonsense"), 2);
+  EXPECT_EQ(run("eval matte --in " + seq_.string()), 2);  // --json missing
+  std::string err;
+  EXPECT_EQ(run("eval matte --in /nonexistent/seq --json " + json.string(), &err), 3);
+  EXPECT_NE(err.find("/nonexistent/seq"), std::string::npos) << err;
+  EXPECT_EQ(run("eval matte --in " + seq_nogt_.string() + " --methods bgsub --json " + json.string()), 3);
+  EXPECT_FALSE(fs::exists(json));  // no partial output
+}
+
+TEST_F(CliMatteAlpha, MatteStagesAllWritesAlphaAndForegroundOfEveryFrame) {
+  const fs::path out = fs::temp_directory_path() / ("t3d_matte_out_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string err;
+  ASSERT_EQ(run("matte --stages all --method temporal --in " + seq_.string() + " --out " + out.string(), &err), 0) << err;
+  int soft = 0;
+  for (int i = 0; i < 15; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", i);
+    const cv::Mat a = cv::imread((out / "alpha" / name).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat fg = cv::imread((out / "foreground" / name).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(a.empty()) << name;
+    ASSERT_FALSE(fg.empty()) << name;
+    EXPECT_EQ(a.depth(), CV_16U);
+    EXPECT_EQ(a.cols, 160);
+    EXPECT_EQ(fg.channels(), 3);
+    for (int k = 0; k < int(a.total()); ++k) {
+      const int v = a.ptr<std::uint16_t>()[k];
+      soft += v > 0 && v < 65535;
+    }
+  }
+  EXPECT_GT(soft, 0);  // fractional alpha somewhere once the person is in view
+  EXPECT_EQ(run("matte --stages all --method nonsense --in " + seq_.string() + " --out " + out.string() + "_b"), 2);
+  EXPECT_FALSE(fs::exists(out.string() + "_b"));
+  EXPECT_EQ(run("matte --stages all --method temporal --in /nonexistent/seq --out " + out.string() + "_c"), 3);
+  EXPECT_FALSE(fs::exists(out.string() + "_c"));
+  fs::remove_all(out);
+}
