@@ -30,7 +30,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   };
   const int nw = int(plan.windows.size());
   std::vector<int> idx(std::size_t(nw) * kWin);
-  std::vector<double> coef(std::size_t(nw) * kWinCoef), prior(std::size_t(nw) * 2);
+  std::vector<double> prior(std::size_t(nw) * 2);
   // KNN neighbours once per (frame, pixel), searched over the image: the blocks' extended
   // rectangles overlap (every pixel lies in ~3 of them), and build_window falls back to the
   // in-block search wherever a block's rectangle cuts the search window, so the windows are
@@ -58,13 +58,51 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     knn_search(frames, params, t, x, y, x0, x1, y0, y1, hits[i]);
   }
   lap("knn");
+  // Coefficients once per distinct window: a 3x3 window of frame t at (x, y), or a KNN window
+  // with the image-wide neighbours, is the same in every block whose rectangle holds it; only
+  // its variable indices differ. (KNN windows cut by their block keep their own coefficients.)
+  std::vector<int> cslot(nw), rep;
+  {
+    std::vector<int> sp_slot(plane * frames.count, -1), kn_slot(plane * frames.count, -1);
+    for (int w = 0; w < nw; ++w) {
+      const WindowDesc& wd = plan.windows[w];
+      const std::size_t key = wd.t * plane + std::size_t(wd.y) * W + wd.x;
+      int* s = nullptr;
+      if (wd.kind == kSpatial) {
+        s = &sp_slot[key];
+      } else {
+        int x0, x1, y0, y1, ix0, ix1, iy0, iy1;
+        knn_rect(params, &plan.blocks[wd.block], W, H, wd.x, wd.y, x0, x1, y0, y1);
+        knn_rect(params, nullptr, W, H, wd.x, wd.y, ix0, ix1, iy0, iy1);
+        if (x0 == ix0 && x1 == ix1 && y0 == iy0 && y1 == iy1) s = &kn_slot[key];
+      }
+      if (s && *s >= 0) {
+        cslot[w] = *s;
+        continue;
+      }
+      cslot[w] = int(rep.size());
+      if (s) *s = cslot[w];
+      rep.push_back(w);
+    }
+  }
+  std::vector<double> coef(rep.size() * kWinCoef);
+  auto cached_of = [&](const WindowDesc& wd) -> const KnnHits* {
+    return wd.kind == kKnn ? &hits[slot[wd.t * plane + std::size_t(wd.y) * W + wd.x]] : nullptr;
+  };
+  const int ns = int(rep.size());
 #pragma omp parallel for schedule(dynamic, 64)
-  for (int w = 0; w < nw; ++w) {
+  for (int s = 0; s < ns; ++s) {
+    const int w = rep[s];
     const WindowDesc& wd = plan.windows[w];
-    const KnnHits* cached =
-        wd.kind == kKnn ? &hits[slot[wd.t * plane + std::size_t(wd.y) * W + wd.x]] : nullptr;
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin],
-                 &coef[std::size_t(w) * kWinCoef], &prior[std::size_t(w) * 2], cached);
+                 &coef[std::size_t(s) * kWinCoef], &prior[std::size_t(w) * 2], cached_of(wd));
+  }
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int w = 0; w < nw; ++w) {
+    if (rep[cslot[w]] == w) continue;
+    const WindowDesc& wd = plan.windows[w];
+    build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin], nullptr,
+                 &prior[std::size_t(w) * 2], cached_of(wd));
   }
   lap("windows");
   x.assign(plan.num_vars, 0.0);
@@ -91,13 +129,13 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
       for (int i = 0; i < kWin; ++i) {
         const int v = idx[std::size_t(w) * kWin + i];
-        if (v >= 0) dinv[v] += coef[std::size_t(w) * kWinCoef + tri_index(i, i)];
+        if (v >= 0) dinv[v] += coef[std::size_t(cslot[w]) * kWinCoef + tri_index(i, i)];
       }
     for (int i = 0; i < n; ++i) dinv[o + i] = dinv[o + i] > 0 ? 1.0 / dinv[o + i] : 0.0;
     auto matvec = [&](const double* in, double* out) {
       for (int i = 0; i < n; ++i) out[o + i] = d[o + i] * in[o + i];
       for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
-        apply_window(&idx[std::size_t(w) * kWin], &coef[std::size_t(w) * kWinCoef], in,
+        apply_window(&idx[std::size_t(w) * kWin], &coef[std::size_t(cslot[w]) * kWinCoef], in,
                      [&](int v, double val) { out[v] += val; });
     };
     auto dot = [&](const double* a, const double* c) {
@@ -130,7 +168,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     write_block_alpha(blk, frames, x.data(), alpha);
   }
   lap("cg");
-  if (std::getenv("T3D_MATTING_PROFILE")) std::fprintf(stderr, "windows %d knn %d vars %d blocks %d maxit %d\n", nw, nk, plan.num_vars, nb, max_it);
+  if (std::getenv("T3D_MATTING_PROFILE")) std::fprintf(stderr, "windows %d distinct %d knn %d vars %d blocks %d maxit %d\n", nw, ns, nk, plan.num_vars, nb, max_it);
   stats.max_iterations = max_it;
   stats.max_rel_residual = max_res;
 }

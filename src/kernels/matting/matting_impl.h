@@ -279,12 +279,15 @@ T3D_HD inline void knn_rect(const SolveParams& p, const BlockDesc* b, int w, int
 // ties to the earlier candidate). `cached` (optional): the KNN neighbours of the window's pixel
 // searched over the whole image (knn_rect with b = null); used only where the block's rectangle
 // does not cut the search rectangle, i.e. where they are exactly what the search would return.
-T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
+// coef null: indices and prior only (a window whose coefficients are shared with an identical
+// window of another block). Returns whether the cached neighbours were used.
+T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
                                 const SolveParams& p, int* idx, double* coef,
                                 double* prior = nullptr, const KnnHits* cached = nullptr) {
   if (prior) prior[0] = prior[1] = 0.0;
   int px[kWin], py[kWin], pt[kWin];
   int n = 0;
+  bool used_cache = false;
   if (w.kind == kSpatial) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -306,6 +309,7 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
       knn_rect(p, nullptr, f.color[w.t].width, f.color[w.t].height, w.x, w.y, ix0, ix1, iy0, iy1);
       if (ix0 != x0 || ix1 != x1 || iy0 != y0 || iy1 != y1) hits = nullptr;
     }
+    used_cache = hits != nullptr;
     if (!hits) {
       knn_search(f, p, w.t, w.x, w.y, x0, x1, y0, y1, local);
       hits = &local;
@@ -325,7 +329,7 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
     col[i][2] = to_unit(c.b);
   }
   if (w.kind == kSpatial) {
-    window_laplacian(col, n, p.eps, coef);
+    if (coef) window_laplacian(col, n, p.eps, coef);
   } else if (p.knn_weighting == kColourLineWeights) {
     // MK's row of the window's own pixel as the weights of a weighted colour-line fit: the
     // affinity becomes (w w^T) o A, the Hadamard product with a rank-one kernel matrix, and a
@@ -336,7 +340,7 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
       const int d2 = dx * dx + dy * dy + dt * dt;
       wt[i] = d2 < kMkTable ? double(p.mk[d2]) : 0.0;
     }
-    window_laplacian(col, n, p.eps_knn, coef, wt);
+    if (coef) window_laplacian(col, n, p.eps_knn, coef, wt);
     // Temporal prior of the window's own pixel (current frame only): its nearest neighbour (by
     // feature) in the previous frame, if any, with weight prior_weight * MK; target the alpha
     // solved there (prior[0] = weight, prior[1] = weight * target, added to D and to the
@@ -349,7 +353,7 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
           prior[1] = p.prior_weight * wt[i] * double(f.prior(px[i], py[i]));
           break;
         }
-  } else {
+  } else if (coef) {
     window_laplacian(col, n, p.eps_knn, coef);
     float mk[kWin * kWin];
     for (int i = 0; i < n; ++i)
@@ -360,9 +364,10 @@ T3D_HD inline void build_window(const WindowDesc& w, const BlockDesc& b, const F
       }
     weight_window(mk, n, coef);
   }
-  if (w.kind == kKnn && p.knn_weight != 1.0)
+  if (coef && w.kind == kKnn && p.knn_weight != 1.0)
     for (int k = 0; k < kWinCoef; ++k) coef[k] *= p.knn_weight;
   for (int i = 0; i < kWin; ++i) idx[i] = i < n ? var_index(b, pt[i], px[i], py[i]) : -1;
+  return used_cache;
 }
 
 // 3x3 binomial blur ([1 2 1]^T [1 2 1] / 16, rounded, borders clamped) of the colours the KNN
