@@ -2,6 +2,7 @@
 // properties of rectangles and brute-force references written here, and the CPU backend.
 #include <cstdlib>
 #include <random>
+#include <utility>
 
 #include "device_test.h"
 #include "kernels/foreground/foreground.h"
@@ -108,19 +109,25 @@ TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
   Image<std::uint8_t> m(36, 28, std::uint8_t(0));
   for (int y = 6; y < 22; ++y)
     for (int x = 6; x < 30; ++x) m(x, y) = on(rng) || (x > 10 && x < 24 && y > 9 && y < 19) ? 255 : 0;
-  TrimapGenerator gen;  // fusion irrelevant: colour = depth = m, so every mode gives m
-  Image<std::uint8_t> mask, trimap;
-  gen.process(on_device(m), on_device(m), mask, trimap);
-  const auto ht = trimap.to(Device::CPU);
-  const auto hm = mask.to(Device::CPU);
-  for (int y = 0; y < 28; ++y)
-    for (int x = 0; x < 36; ++x) {
-      ASSERT_EQ(hm(x, y), m(x, y));
-      const bool eroded = l1_to(m, x, y, false) > 4;
-      const bool dilated = l1_to(m, x, y, true) <= 4;
-      const int expected = eroded ? 255 : (dilated ? 128 : 0);
-      ASSERT_EQ(ht(x, y), expected) << x << "," << y;
-    }
+  // The thesis' 2 + 2 and an asymmetric band (erosions and dilations counted separately).
+  for (const auto& it : {std::pair<int, int>{2, 2}, std::pair<int, int>{1, 3}}) {
+    TrimapOptions o;  // fusion irrelevant: colour = depth = m, so every mode gives m
+    o.erode_iterations = it.first;
+    o.dilate_iterations = it.second;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    gen.process(on_device(m), on_device(m), mask, trimap);
+    const auto ht = trimap.to(Device::CPU);
+    const auto hm = mask.to(Device::CPU);
+    for (int y = 0; y < 28; ++y)
+      for (int x = 0; x < 36; ++x) {
+        ASSERT_EQ(hm(x, y), m(x, y));
+        const bool eroded = l1_to(m, x, y, false) > 2 * it.first;
+        const bool dilated = l1_to(m, x, y, true) <= 2 * it.second;
+        const int expected = eroded ? 255 : (dilated ? 128 : 0);
+        ASSERT_EQ(ht(x, y), expected) << x << "," << y << " iterations " << it.first << "/" << it.second;
+      }
+  }
 }
 
 TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
