@@ -28,6 +28,10 @@ struct MatteArgs {
   std::string in, out, stages = "trimap", method = "temporal", backend = "cpu";
   std::string fusion = "adaptive";
   int background_frames = -1;
+  int edge_search_px = matting::PreprocessOptions{}.edge_search_px;
+  int erode_iterations = matting::TrimapOptions{}.erode_iterations;
+  int dilate_iterations = matting::TrimapOptions{}.dilate_iterations;
+  bool color_shadow = false;
   bool force = false;
 };
 
@@ -40,6 +44,12 @@ void run_matte(const MatteArgs& a) {
   fo.device = device_from_string(a.backend);
   fo.trimap.fusion = matting::fusion_from_string(a.fusion);
   fo.background_frames = a.background_frames;
+  fo.preprocess.edge_search_px = a.edge_search_px;
+  fo.trimap.erode_iterations = a.erode_iterations;
+  fo.trimap.dilate_iterations = a.dilate_iterations;
+  fo.background.color_shadow.enabled = a.color_shadow;
+  fo.preprocess.validate();
+  fo.trimap.validate();
   fo.time_stages = true;
   if (fo.background_frames < 0 && info.background_frames < 1)
     throw UsageError(info.path + " gives no background_frames; pass --background-frames");
@@ -90,6 +100,10 @@ void run_matte(const MatteArgs& a) {
                          {"background_frames", pipeline.background_frames()},
                          {"stages", a.stages},
                          {"fusion", a.fusion},
+                         {"edge_search_px", a.edge_search_px},
+                         {"erode_iterations", a.erode_iterations},
+                         {"dilate_iterations", a.dilate_iterations},
+                         {"color_shadow", a.color_shadow},
                          {"backend", a.backend},
                          {"latency_frames", matting::ForegroundPipeline::kLatencyFrames},
                          {"stages_ms", {{"upload", t.upload / n},
@@ -112,6 +126,12 @@ void setup_matte(CLI::App& sub) {
   sub.add_option("--fusion", a->fusion, "colour/depth mask fusion: adaptive | intersection | union");
   sub.add_option("--background-frames", a->background_frames,
                  "background-only leading frames (default: the sequence's)");
+  sub.add_option("--edge-search-px", a->edge_search_px,
+                 "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
+  sub.add_option("--erode-iterations", a->erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
+  sub.add_option("--dilate-iterations", a->dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
+  sub.add_flag("--color-shadow", a->color_shadow,
+               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity)");
   sub.add_flag("--force", a->force, "replace an existing output folder");
   sub.callback([a] { run_matte(*a); });
 }
