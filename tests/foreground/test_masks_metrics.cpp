@@ -52,6 +52,20 @@ TEST(MasksMetrics, TrimapCoverageErrorsAndBandWidth) {
   EXPECT_DOUBLE_EQ(m["unknown_width_px"].get<double>(), 1.0);
 }
 
+TEST(MasksMetrics, WhereTheUncoveredFractionalPixelsAre) {
+  // Fractional alpha 0.05 (bg), 0.5 (unknown), 0.7 (fg), 0.05 (unknown), 0.9 (unknown).
+  const auto alpha = img<float>(5, 1, {0.05f, 0.5f, 0.7f, 0.05f, 0.9f});
+  const auto tri = img<std::uint8_t>(5, 1, {0, 128, 255, 128, 128});
+  eval::TrimapCounts t;
+  t.add(tri, alpha);
+  const auto m = t.measures();
+  EXPECT_DOUBLE_EQ(m["unknown_coverage"].get<double>(), 3.0 / 5);
+  EXPECT_DOUBLE_EQ(m["fractional_in_bg"].get<double>(), 1.0 / 5);
+  EXPECT_DOUBLE_EQ(m["fractional_in_fg"].get<double>(), 1.0 / 5);
+  // alpha >= 0.1: 0.5, 0.7, 0.9, of which 0.5 and 0.9 are unknown.
+  EXPECT_DOUBLE_EQ(m["unknown_coverage_alpha_ge_0.1"].get<double>(), 2.0 / 3);
+}
+
 TEST(MasksMetrics, ShadowPrecisionRecallAndHoleErrors) {
   const auto raw = img<std::uint16_t>(4, 1, {0, 0, 0, 2000});
   const auto cls = img<std::uint8_t>(4, 1, {1, 1, 2, 0});
