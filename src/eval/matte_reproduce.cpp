@@ -1,0 +1,451 @@
+#include "eval/matte_reproduce.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "datasets/generator.h"
+#include "eval/matte_eval.h"
+#include "eval/matte_methods.h"
+#include "eval/report.h"
+#include "eval/synthetic_io.h"
+#include "io/environment.h"
+#include "io/output_dir.h"
+#include "io/sequence_reader.h"
+#include "matting/closed_form_foreground.h"
+#include "matting/foreground_pipeline.h"
+
+namespace t3d::eval {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// The person of actor-N enters at frame ~44 with 30 background frames at speed 2 (measured on
+// the ground-truth alpha of actor-1); the sequences end `scored` frames later.
+constexpr int kBackgroundFrames = 30, kPersonEnters = 44;
+
+struct SeqSpec {
+  std::string name, scene;
+  int frames;
+  std::map<std::string, std::string> params;
+};
+
+std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) {
+  std::vector<SeqSpec> s;
+  const int actors = quick ? 1 : 7;
+  for (int i = 1; i <= actors; ++i)
+    s.push_back({"actor-" + std::to_string(i), "actor-" + std::to_string(i), kPersonEnters + scored,
+                 {{"background_frames", std::to_string(kBackgroundFrames)}, {"speed", "2"}}});
+  // Composites: the foreground is in view from the first frame after the background frames.
+  const std::string m = data + "/matting/alphamatting_lowres";
+  s.push_back({"composite-gt01", "composite", kBackgroundFrames + scored, {}});
+  if (!quick)
+    s.push_back({"composite-gt04", "composite", kBackgroundFrames + scored,
+                 {{"foreground", m + "/input/GT04.png"}, {"alpha", m + "/gt/GT04.png"},
+                  {"x0", "0.7"}, {"x1", "0.35"}, {"depth", "1.5"}}});
+  return s;
+}
+
+const std::vector<std::string>& methods() {
+  static const std::vector<std::string> m{"temporal", "temporal:previous_alpha_weight=0",
+                                          "closed-form", "bgsub", "freecam", "info-flow"};
+  return m;
+}
+
+cv::Mat to_bgr(const Image<Rgb8>& img) {
+  cv::Mat rgb(img.height(), img.width(), CV_8UC3, const_cast<Rgb8*>(img.data())), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+cv::Mat gray_bgr(const cv::Mat& g8) {
+  cv::Mat bgr;
+  cv::cvtColor(g8, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+cv::Mat alpha_bgr(const Image<float>& a) {
+  cv::Mat f(a.height(), a.width(), CV_32F, const_cast<float*>(a.data())), g;
+  f.convertTo(g, CV_8U, 255.0);
+  return gray_bgr(g);
+}
+cv::Mat u8_bgr(const Image<std::uint8_t>& m) {
+  return gray_bgr(cv::Mat(m.height(), m.width(), CV_8U, const_cast<std::uint8_t*>(m.data())).clone());
+}
+cv::Mat labelled(const cv::Mat& img, const std::string& text) {
+  cv::Mat out = img.clone();
+  cv::rectangle(out, {0, 0}, {out.cols, 18}, cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(out, text, {4, 13}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  return out;
+}
+// F * alpha + new background * (1 - alpha), F from Levin et al.'s foreground estimate.
+cv::Mat composite(const Image<Rgb8>& color, const Image<float>& alpha, const cv::Mat& bg) {
+  const ForegroundEstimate fb = estimate_foreground(color, alpha);
+  cv::Mat out(color.height(), color.width(), CV_8UC3);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const float a = alpha(x, y);
+      const Vec3f F = fb.foreground(x, y);
+      const cv::Vec3b b = bg.at<cv::Vec3b>(y, x);
+      auto mix = [&](float f, int bv) { return cv::saturate_cast<uchar>(a * f * 255.f + (1 - a) * bv); };
+      out.at<cv::Vec3b>(y, x) = {mix(F.z, b[0]), mix(F.y, b[1]), mix(F.x, b[2])};
+    }
+  return out;
+}
+cv::Mat grid(const std::vector<std::vector<cv::Mat>>& rows) {
+  std::vector<cv::Mat> r;
+  for (const auto& row : rows) {
+    cv::Mat h;
+    cv::hconcat(row, h);
+    r.push_back(h);
+  }
+  cv::Mat all;
+  cv::vconcat(r, all);
+  return all;
+}
+// Square zoom-in of `img` around the centre of `box`, scaled to `size`.
+cv::Mat zoom(const cv::Mat& img, const cv::Rect& box, int size) {
+  cv::Mat z;
+  cv::resize(img(box & cv::Rect(0, 0, img.cols, img.rows)), z, {size, size}, 0, 0, cv::INTER_NEAREST);
+  return z;
+}
+
+// Background for the composites: the synthetic `room` preset's first frame.
+cv::Mat new_background(int w, int h) {
+  synth::GenOptions g;
+  g.frames = 1;
+  g.width = w;
+  g.height = h;
+  synth::SynthFrame room;
+  synth::make_generator("room", g)->render(0, room, {false, false, false});
+  return to_bgr(room.frame.color);
+}
+
+// Runs stages 1-3 (with `fusion`) and the named methods over `seq`; keeps the frames [from, to].
+struct Run {
+  std::map<int, Image<Rgb8>> color;
+  std::map<int, Image<std::uint8_t>> trimap, mask_color, mask_depth, mask;
+  std::map<std::string, std::map<int, Image<float>>> alpha;  // method -> frame -> alpha
+  matting::StageTimes times;
+  std::map<std::string, double> ms;  // method -> ms per matted frame
+  int matted = 0;
+};
+
+Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, int from, int to,
+                Fusion fusion, bool time_stages) {
+  Run run;
+  matting::ForegroundOptions fo;
+  fo.trimap.fusion = fusion;
+  fo.time_stages = time_stages;
+  matting::ForegroundPipeline pipeline(seq.info(), fo);
+  std::vector<std::unique_ptr<MatteMethod>> ms;
+  for (const auto& n : names) ms.push_back(make_matte_method(n, Device::CPU));
+  std::map<int, Frame> raw;
+  auto keep = [&](std::size_t m, const std::vector<MatteOutput>& outs) {
+    for (const auto& o : outs)
+      if (o.index >= from && o.index <= to) run.alpha[names[m]][o.index] = o.alpha.clone();
+  };
+  auto take = [&](const matting::ForegroundResult& r0) {
+    const matting::ForegroundResult r = r0.to(Device::CPU);
+    if (r.index >= from && r.index <= to) {
+      run.color[r.index] = raw.at(r.index).color.clone();
+      run.trimap[r.index] = r.trimap.clone();
+      run.mask_color[r.index] = r.mask_color.clone();
+      run.mask_depth[r.index] = r.mask_depth.clone();
+      run.mask[r.index] = r.mask.clone();
+    }
+    // Matting from two frames before `from` (temporal needs a previous alpha) to `to`.
+    if (r.index >= std::max(pipeline.background_frames(), from - 2) && r.index <= to + 1) {
+      ++run.matted;
+      for (std::size_t m = 0; m < ms.size(); ++m) keep(m, ms[m]->push(raw.at(r.index), r));
+    }
+    raw.erase(raw.begin(), raw.lower_bound(r.index - 1));
+  };
+  const int n = std::min(seq.info().frames, to + 2);
+  for (int i = 0; i < n; ++i) {
+    raw.emplace(i, seq.read(i));
+    if (auto r = pipeline.push(raw.at(i))) take(*r);
+  }
+  if (auto r = pipeline.flush()) take(*r);
+  for (std::size_t m = 0; m < ms.size(); ++m) {
+    keep(m, ms[m]->flush());
+    run.ms[names[m]] = ms[m]->total_ms() / std::max(1, run.matted);
+  }
+  run.times = pipeline.times();
+  return run;
+}
+
+// Google Benchmark JSONs (tele3d_bench --benchmark_format=json): entry name -> ms, */cuda only.
+json gpu_entries(const fs::path& dir) {
+  json found = {{"files", json::array()}, {"ms", json::object()}};
+  std::error_code ec;
+  if (dir.empty() || !fs::is_directory(dir, ec)) return found;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream f(e.path());
+    json j = json::parse(f, nullptr, false);
+    if (j.is_discarded() || !j.contains("benchmarks") || !j["benchmarks"].is_array()) continue;
+    found["files"].push_back(e.path().filename().string());
+    if (j.contains("context")) found["context"] = j["context"];
+    for (const auto& b : j["benchmarks"]) {
+      const std::string name = b.value("name", "");
+      if (name.find("/cuda") == std::string::npos || !b.contains("real_time")) continue;
+      double t = b["real_time"].get<double>();
+      const std::string unit = b.value("time_unit", "ns");
+      t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
+      found["ms"][name.substr(0, name.find("/cuda"))] = t;
+    }
+  }
+  return found;
+}
+
+std::string fmt(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s << std::setprecision(prec) << v;
+  return s.str();
+}
+
+}  // namespace
+
+json reproduce_matte(const ReproduceMatteOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  std::string data = opt.data_dir;
+  if (data.empty()) data = std::getenv("TELE3D_DATA") ? std::getenv("TELE3D_DATA") : "../shared/data";
+  const int scored = opt.scored_frames > 0 ? opt.scored_frames : (opt.quick ? 8 : 12);
+  const fs::path gpu_dir = opt.gpu_results.empty() ? opt.out.parent_path() / "gpu" : opt.gpu_results;
+  io::OutputDir out(opt.out, true);
+  const fs::path work = fs::temp_directory_path() / ("t3d_reproduce_matte_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() { std::error_code ec; fs::remove_all(p, ec); }
+  } cleanup{work};
+
+  // 1. Sequences and the metric table.
+  const auto specs = sequences(opt.quick, scored, data);
+  json metrics = {{"task", "matte"}, {"sequences", json::object()}};
+  std::map<std::string, std::map<std::string, double>> sum;  // method -> metric -> sum
+  const std::vector<std::string> keys{"mad", "mse", "grad", "conn", "dtssd", "messddt", "f_measure", "ms_per_frame"};
+  for (const SeqSpec& s : specs) {
+    synth::GenOptions g;
+    g.frames = s.frames;
+    g.params = s.params;
+    auto gen = synth::make_generator(s.scene, g);
+    write_synthetic_sequence(*gen, work / s.name, true);
+    auto reader = io::open_sequence((work / s.name).string());
+    MatteEvalOptions eo;
+    eo.methods = methods();
+    json r = evaluate_matte(*reader, eo);
+    r["generated"] = {{"scene", s.scene}, {"frames", s.frames}, {"params", s.params}};
+    for (const auto& m : methods())
+      for (const auto& k : keys) sum[m][k] += r["methods"][m][k].get<double>();
+    metrics["sequences"][s.name] = r;
+  }
+  json mean = json::object();
+  for (const auto& m : methods())
+    for (const auto& k : keys) mean[m][k] = sum[m][k] / double(specs.size());
+  metrics["mean"] = mean;
+  write_result_json(out / "metrics.json", metrics, true);
+  {
+    std::ofstream csv(out / "metrics.csv"), md(out / "metrics.md");
+    csv << "sequence,method";
+    md << "| sequence | method | MAD | MSE | grad | conn | dtSSD | MESSDdt | F | ms/frame |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& k : keys) csv << ',' << k;
+    csv << '\n';
+    auto row = [&](const std::string& seq, const std::string& m, const json& v) {
+      csv << seq << ',' << m;
+      md << "| " << seq << " | " << m;
+      for (const auto& k : keys) {
+        csv << ',' << v[k].get<double>();
+        md << " | " << fmt(v[k].get<double>(), k == "ms_per_frame" ? 4 : 3);
+      }
+      csv << '\n';
+      md << " |\n";
+    };
+    for (const SeqSpec& s : specs)
+      for (const auto& m : methods()) row(s.name, m, metrics["sequences"][s.name]["methods"][m]);
+    for (const auto& m : methods()) row("**mean**", m, mean[m]);
+  }
+
+  // 2. Table 4.1 and the figures on actor-1 (or the first sequence).
+  auto seq = io::open_sequence((work / specs.front().name).string());
+  const int last = seq->info().frames - 2;  // three consecutive frames: last-2 .. last
+  const Run ours = run_methods(*seq, {"temporal", "bgsub", "closed-form", "freecam"}, last - 2, last,
+                               Fusion::Adaptive, true);
+  const matting::StageTimes& st = ours.times;
+  const double nf = std::max(1, st.frames);
+  struct StageRow {
+    std::string name;
+    double cpu_ms;
+    std::string bench;
+  };
+  const std::vector<StageRow> stages{
+      {"1. background modeling", st.background / nf, "foreground/background_640x480"},
+      {"2. preprocessing (incl. upload)", (st.preprocess + st.upload) / nf, "foreground/preprocess_640x480"},
+      {"3. trimap generation", st.trimap / nf, "foreground/trimap_640x480"},
+      {"4. temporal matting", ours.ms.at("temporal"), "matting/temporal_640x480"}};
+  const json gpu = gpu_entries(gpu_dir);
+  json table = {{"stages", json::array()}, {"gpu_files", gpu["files"]}, {"frames", st.frames},
+                {"sequence", specs.front().name}};
+  std::ostringstream t41;
+  t41 << "| stage | CPU ms | CPU fps | CUDA ms | CUDA fps |\n|---|---|---|---|---|\n";
+  double cpu_online = 0, gpu_online = 0;
+  bool gpu_all = true;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const StageRow& r = stages[i];
+    const bool have = gpu["ms"].contains(r.bench);
+    const double g = have ? gpu["ms"][r.bench].get<double>() : std::numeric_limits<double>::quiet_NaN();
+    if (i > 0) cpu_online += r.cpu_ms, gpu_online += have ? g : 0, gpu_all &= have;
+    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", r.cpu_ms}, {"cuda_ms", have ? json(g) : json(nullptr)}});
+    t41 << "| " << r.name << " | " << fmt(r.cpu_ms, 4) << " | " << fmt(1000.0 / r.cpu_ms, 4) << " | "
+        << (have ? fmt(g, 4) : "not measured on this machine") << " | "
+        << (have ? fmt(1000.0 / g, 4) : "-") << " |\n";
+  }
+  t41 << "| online total (stages 2-4) | " << fmt(cpu_online, 4) << " | " << fmt(1000.0 / cpu_online, 4)
+      << " | " << (gpu_all ? fmt(gpu_online, 4) : "not measured on this machine") << " | "
+      << (gpu_all ? fmt(1000.0 / gpu_online, 4) : "-") << " |\n";
+  table["online_cpu_ms"] = cpu_online;
+  table["online_cuda_ms"] = gpu_all ? json(gpu_online) : json(nullptr);
+  table["closed_form_cpu_ms"] = ours.ms.at("closed-form");
+  write_result_json(out / "table_4_1.json", table, true);
+  std::ofstream(out / "table_4_1.md")
+      << "CPU: measured in this run on " << specs.front().name << " (" << st.frames
+      << " frames through stages 1-3, " << ours.matted << " matted), "
+      << io::environment_json().value("cpu", std::string("this machine")) << ".\n\n"
+      << t41.str();
+
+  // Fig. 4.7: input and composites over a new background (F estimate) for the last frames of
+  // each evaluated sequence's first figure run (actor-1 here: three frames).
+  const int W = seq->info().width, H = seq->info().height;
+  const cv::Mat bg = new_background(W, H);
+  {
+    std::vector<cv::Mat> row{labelled(to_bgr(ours.color.at(last)), "input frame " + std::to_string(last))};
+    for (int f = last - 2; f <= last; ++f)
+      row.push_back(labelled(composite(ours.color.at(f), ours.alpha.at("temporal").at(f), bg),
+                             "frame " + std::to_string(f) + " over a new scene"));
+    cv::imwrite((out / "fig_4_7.png").string(), grid({row}));
+  }
+  // Fig. 4.8: per method, full frame, boundary zoom-in, three consecutive zoom-ins.
+  {
+    // Zoom box: around the unknown pixels' centroid of the middle frame.
+    const Image<std::uint8_t>& tri = ours.trimap.at(last - 1);
+    double sx = 0, sy = 0, n = 0;
+    int top = H;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (tri(x, y) == 128) top = std::min(top, y);
+    for (int y = top; y < std::min(H, top + 40); ++y)  // the head: the topmost unknown band
+      for (int x = 0; x < W; ++x)
+        if (tri(x, y) == 128) sx += x, sy += y, ++n;
+    const int cx = n > 0 ? int(sx / n) : W / 2, cy = n > 0 ? int(sy / n) : H / 2;
+    const cv::Rect box(std::clamp(cx - 24, 0, W - 48), std::clamp(cy - 24, 0, H - 48), 48, 48);
+    std::vector<std::vector<cv::Mat>> rows;
+    const std::vector<std::pair<std::string, std::string>> shown{
+        {"temporal", "ours (temporal)"}, {"bgsub", "bgsub"}, {"closed-form", "closed-form"}, {"freecam", "freecam"}};
+    for (const auto& [m, label] : shown) {
+      std::vector<cv::Mat> row;
+      cv::Mat full = alpha_bgr(ours.alpha.at(m).at(last - 1));
+      cv::rectangle(full, box, cv::Scalar(0, 0, 255), 1);
+      row.push_back(labelled(full, label + ", frame " + std::to_string(last - 1)));
+      row.push_back(labelled(zoom(composite(ours.color.at(last - 1), ours.alpha.at(m).at(last - 1), bg), box, H / 2 * 2),
+                             "composite zoom"));
+      for (int f = last - 2; f <= last; ++f) {
+        cv::Mat z = zoom(alpha_bgr(ours.alpha.at(m).at(f)), box, H / 2);
+        cv::Mat z2;
+        cv::vconcat(z, cv::Mat(H - z.rows, z.cols, CV_8UC3, cv::Scalar(0, 0, 0)), z2);
+        row.push_back(labelled(z2, "alpha zoom, frame " + std::to_string(f)));
+      }
+      rows.push_back(row);
+    }
+    cv::imwrite((out / "fig_4_8.png").string(), grid(rows));
+  }
+  // Fig. 4.9: colour and depth masks; fused mask, trimap and final matte per fusion.
+  {
+    std::vector<std::vector<cv::Mat>> rows;
+    const std::vector<std::pair<Fusion, std::string>> fusions{
+        {Fusion::Intersection, "intersection"}, {Fusion::Union, "union"},
+        {Fusion::Adaptive, "adaptive (ours)"}};
+    for (const auto& [fu, label] : fusions) {
+      const Run r = fu == Fusion::Adaptive
+                        ? Run{}
+                        : run_methods(*seq, {"temporal"}, last, last, fu, false);
+      const Run& use = fu == Fusion::Adaptive ? ours : r;
+      rows.push_back({labelled(u8_bgr(use.mask_color.at(last)), "colour mask"),
+                      labelled(u8_bgr(use.mask_depth.at(last)), "depth mask"),
+                      labelled(u8_bgr(use.mask.at(last)), label + ": mask"),
+                      labelled(u8_bgr(use.trimap.at(last)), "trimap"),
+                      labelled(alpha_bgr(use.alpha.at("temporal").at(last)), "temporal matte")});
+    }
+    cv::imwrite((out / "fig_4_9.png").string(), grid(rows));
+  }
+
+  // 3. Summary with the targets.
+  auto mv = [&](const std::string& m, const std::string& k) { return mean[m][k].get<double>(); };
+  json checks = json::array();
+  auto check = [&](const std::string& what, bool pass, const std::string& value) {
+    checks.push_back({{"target", what}, {"pass", pass}, {"value", value}});
+  };
+  check("temporal MAD <= closed-form MAD (mean)", mv("temporal", "mad") <= mv("closed-form", "mad"),
+        fmt(mv("temporal", "mad")) + " vs " + fmt(mv("closed-form", "mad")));
+  check("temporal MSE <= closed-form MSE (mean)", mv("temporal", "mse") <= mv("closed-form", "mse"),
+        fmt(mv("temporal", "mse")) + " vs " + fmt(mv("closed-form", "mse")));
+  const double ratio = mv("temporal", "dtssd") / mv("closed-form", "dtssd");
+  check("temporal dtSSD <= 0.7 x closed-form (mean)", ratio <= 0.7, fmt(ratio) + "x");
+  const double ratio0 = mv("temporal:previous_alpha_weight=0", "dtssd") / mv("closed-form", "dtssd");
+  check("thesis-only variant (previous_alpha_weight=0) dtSSD <= 0.7 x closed-form", ratio0 <= 0.7, fmt(ratio0) + "x");
+  for (const std::string b : {"bgsub", "freecam"})
+    check(b + " clearly worse than temporal on MAD and grad (> 1.5x)",
+          mv(b, "mad") > 1.5 * mv("temporal", "mad") && mv(b, "grad") > 1.5 * mv("temporal", "grad"),
+          "MAD " + fmt(mv(b, "mad")) + ", grad " + fmt(mv(b, "grad")));
+  check("online pipeline (stages 2-4) >= 300 fps on the GPU", gpu_all && gpu_online > 0 && 1000.0 / gpu_online >= 300,
+        gpu_all ? fmt(1000.0 / gpu_online, 4) + " fps" : "not measured on this machine");
+  const double secs = std::chrono::duration<double>(Clock::now() - t_start).count();
+  json summary = {{"task", "reproduce_matte"}, {"quick", opt.quick}, {"scored_frames_per_actor", scored},
+                  {"sequences", specs.size()}, {"checks", checks}, {"seconds", secs}};
+  write_result_json(out / "summary.json", summary, true);
+  std::ofstream md(out / "summary.md");
+  md << "# Thesis chapter 4 (temporal matting): reproduction\n\n"
+     << "Generated by `tele3d reproduce matte" << (opt.quick ? " --quick" : "") << "` in " << fmt(secs, 4)
+     << " s on the CPU. Sequences: ";
+  for (const SeqSpec& s : specs) md << s.name << " (" << s.frames << " frames) ";
+  md << "\nactor-N: `--param background_frames=30 --param speed=2`, the person in view from frame ~"
+     << kPersonEnters << "; composites: 30 background frames. Modest frame counts so that the run "
+     << "fits in minutes on 2 CPU cores; metrics are averaged over all frames after the background "
+     << "frames.\n\n## Targets\n\n| target | pass | value |\n|---|---|---|\n";
+  for (const auto& c : checks)
+    md << "| " << c["target"].get<std::string>() << " | " << (c["pass"].get<bool>() ? "yes" : "**no**")
+       << " | " << c["value"].get<std::string>() << " |\n";
+  md << "\n## Metrics (metrics.md, per video and mean)\n\n";
+  {
+    std::ifstream f(out / "metrics.md");
+    md << f.rdbuf();
+  }
+  md << "\n## Table 4.1 (table_4_1.md)\n\n";
+  {
+    std::ifstream f(out / "table_4_1.md");
+    md << f.rdbuf();
+  }
+  md << "\n## Figures\n\n- fig_4_7.png: input and foregrounds composited over a new scene (F estimate)\n"
+     << "- fig_4_8.png: ours vs bgsub, closed-form, freecam: alpha, composite zoom-in, three "
+        "consecutive alpha zoom-ins\n"
+     << "- fig_4_9.png: fusion ablation: colour/depth masks, fused mask, trimap, temporal matte\n";
+  md.close();
+  out.commit();
+  return summary;
+}
+
+}  // namespace t3d::eval

@@ -1,0 +1,30 @@
+#pragma once
+// `tele3d reproduce matte`: thesis chapter 4 (sec. 4.6) from generated data alone:
+//  * metrics.json / metrics.csv / metrics.md: tele3d eval matte (matte_eval.h) over actor-1..7 and
+//    two composites (quick: actor-1 and one composite), every method;
+//  * table_4_1.md/json: ms and fps per stage (background modelling, preprocessing, trimap,
+//    matting) measured on the CPU in this run; CUDA columns from Google Benchmark JSON files
+//    (entries */cuda) in --gpu-results, else "not measured on this machine";
+//  * fig_4_7.png (foregrounds composited over a new background with the F estimate),
+//    fig_4_8.png (ours vs bgsub, closed-form, freecam: boundary zoom-ins, three consecutive
+//    frames), fig_4_9.png (fusion ablation: trimaps and mattes for intersection/union/adaptive);
+//  * summary.md with the target checks.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace t3d::eval {
+
+struct ReproduceMatteOptions {
+  std::filesystem::path out;
+  std::filesystem::path gpu_results;  // default: <out>/../gpu
+  std::string data_dir;               // default: $TELE3D_DATA or ../shared/data
+  bool quick = false;                 // actor-1 and one composite, fewer frames
+  int scored_frames = 0;              // person frames scored per actor (0: 12, quick 8)
+};
+
+// Writes everything under opt.out (replaced atomically); returns the summary JSON.
+nlohmann::json reproduce_matte(const ReproduceMatteOptions& opt);
+
+}  // namespace t3d::eval
