@@ -11,11 +11,6 @@ namespace t3d {
 
 namespace {
 template <class A, class B>
-void same_size(const A& a, const B& b, const char* what) {
-  if (a.width != b.width || a.height != b.height)
-    throw std::invalid_argument(std::string(what) + ": image sizes differ");
-}
-template <class A, class B>
 void integral_size(const A& a, const B& ii, const char* what) {
   if (ii.width != a.width + 1 || ii.height != a.height + 1)
     throw std::invalid_argument(std::string(what) + ": integral image must be (w+1) x (h+1)");
@@ -123,7 +118,7 @@ std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, 
 
 void bilateral_kinfu(ImageView<const std::uint16_t> src, ImageView<std::uint16_t> dst, int R,
                      const float* space_w, const float* color_w, int color_n, Device device) {
-  same_size(src, dst, "bilateral_kinfu");
+  require_same_size(src, dst, "bilateral_kinfu");
   if (R < 0) throw std::invalid_argument("bilateral_kinfu: negative radius");
   T3D_DISPATCH(device, bilateral_kinfu, src, dst, R, space_w, color_w, color_n);
 }
@@ -132,10 +127,10 @@ void msda_multiscale(ImageView<const std::uint16_t> depth, ImageView<kernels::Mo
                      ImageView<std::uint8_t> scale, ImageView<std::uint8_t> label,
                      ImageView<float> center, ImageView<Vec2f> grad,
                      const kernels::MsdaScaleParams& params, Device device) {
-  same_size(depth, scale, "msda_multiscale");
-  same_size(depth, label, "msda_multiscale");
-  same_size(depth, center, "msda_multiscale");
-  same_size(depth, grad, "msda_multiscale");
+  require_same_size(depth, scale, "msda_multiscale");
+  require_same_size(depth, label, "msda_multiscale");
+  require_same_size(depth, center, "msda_multiscale");
+  require_same_size(depth, grad, "msda_multiscale");
   integral_size(depth, integral, "msda_multiscale");
   if (params.count < 1 || params.count > kernels::kMaxScales)
     throw std::invalid_argument("msda_multiscale: bad number of scales");
@@ -146,9 +141,9 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
                     ImageView<kernels::Tensor3> tensor, ImageView<kernels::Tensor3> integral,
                     ImageView<Vec2f> e1, int gr, const float* g, const float* dg,
                     float coherence_min, Device device) {
-  same_size(depth, scale, "msda_direction");
-  same_size(depth, tensor, "msda_direction");
-  same_size(depth, e1, "msda_direction");
+  require_same_size(depth, scale, "msda_direction");
+  require_same_size(depth, tensor, "msda_direction");
+  require_same_size(depth, e1, "msda_direction");
   integral_size(depth, integral, "msda_direction");
   T3D_DISPATCH(device, msda_direction, depth, scale, tensor, integral, e1, gr, g, dg,
                coherence_min);
@@ -159,12 +154,12 @@ void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint
                  ImageView<const Vec2f> e1, ImageView<const Vec2f> grad,
                  ImageView<std::uint16_t> out, const kernels::MsdaFilterParams& params,
                  Device device) {
-  same_size(depth, scale, "msda_filter");
-  same_size(depth, label, "msda_filter");
-  same_size(depth, center, "msda_filter");
-  same_size(depth, e1, "msda_filter");
-  same_size(depth, grad, "msda_filter");
-  same_size(depth, out, "msda_filter");
+  require_same_size(depth, scale, "msda_filter");
+  require_same_size(depth, label, "msda_filter");
+  require_same_size(depth, center, "msda_filter");
+  require_same_size(depth, e1, "msda_filter");
+  require_same_size(depth, grad, "msda_filter");
+  require_same_size(depth, out, "msda_filter");
   T3D_DISPATCH(device, msda_filter, depth, scale, label, center, e1, grad, out, params);
 }
 

@@ -6,14 +6,6 @@
 
 namespace t3d {
 
-namespace {
-template <class A, class B>
-void require_same_size(const A& a, const B& b, const char* what) {
-  if (a.width != b.width || a.height != b.height)
-    throw std::invalid_argument(std::string(what) + ": input and output sizes differ");
-}
-}  // namespace
-
 void depth_to_metres(ImageView<const std::uint16_t> in, ImageView<float> out, float scale,
                      Device device) {
   require_same_size(in, out, "depth_to_metres");
