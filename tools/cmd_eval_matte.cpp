@@ -18,7 +18,7 @@ using namespace t3d;
 
 struct EvalMatteArgs {
   std::string in, methods, json, backend = "cpu";
-  int frames = 0;
+  int frames = 0, background_frames = -1;
   bool force = false;
 };
 
@@ -31,6 +31,8 @@ void run_eval_matte(const EvalMatteArgs& a) {
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;
+  if (a.background_frames < -1) throw UsageError("--background-frames must be >= 0");
+  o.foreground.background_frames = a.background_frames;
   auto reader = io::open_sequence(a.in);
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
   tools::Progress progress("eval matte", n);
@@ -51,6 +53,8 @@ void setup_eval_matte(CLI::App& sub) {
   sub.add_option("--json", a->json, "result file")->required();
   sub.add_option("--backend", a->backend, "cpu | cuda (stages 1-3, closed-form, temporal)");
   sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
+  sub.add_option("--background-frames", a->background_frames,
+                 "background-only leading frames (default: the sequence's; composites have none)");
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_matte(*a); });
 }

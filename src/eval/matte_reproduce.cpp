@@ -35,7 +35,7 @@ namespace {
 
 // The person of actor-N enters at frame ~44 with 30 background frames at speed 2 (measured on
 // the ground-truth alpha of actor-1); the sequences end `scored` frames later.
-constexpr int kBackgroundFrames = 30, kPersonEnters = 44;
+constexpr int kBackgroundFrames = 30, kPersonEnters = 44, kCompositeEnters = 36;
 
 struct SeqSpec {
   std::string name, scene;
@@ -49,13 +49,23 @@ std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) 
   for (int i = 1; i <= actors; ++i)
     s.push_back({"actor-" + std::to_string(i), "actor-" + std::to_string(i), kPersonEnters + scored,
                  {{"background_frames", std::to_string(kBackgroundFrames)}, {"speed", "2"}}});
-  // Composites: the foreground is in view from the first frame after the background frames.
+  // Composites (no background frames of their own): the foreground starts off-screen, is
+  // outside the image for the first 30 frames (the background-learning phase, passed to the
+  // pipeline) and moves in; `scored` frames with it in view follow (~0.024 width per frame).
   const std::string m = data + "/matting/alphamatting_lowres";
-  s.push_back({"composite-gt01", "composite", kBackgroundFrames + scored, {}});
+  const int cf = kCompositeEnters + scored;
+  auto xs = [&](double x_enter) {  // x0, x1 so that the centre is at x_enter at kCompositeEnters
+    const double step = (x_enter + 1.0) / kCompositeEnters;  // from x0 = -1 (the lowest allowed)
+    return std::make_pair(std::to_string(x_enter - step * kCompositeEnters),
+                          std::to_string(x_enter - step * kCompositeEnters + step * (cf - 1)));
+  };
+  const auto a = xs(-0.15);
+  s.push_back({"composite-gt01", "composite", cf, {{"x0", a.first}, {"x1", a.second}}});
   if (!quick)
-    s.push_back({"composite-gt04", "composite", kBackgroundFrames + scored,
+    s.push_back({"composite-gt04", "composite", cf,
                  {{"foreground", m + "/input/GT04.png"}, {"alpha", m + "/gt/GT04.png"},
-                  {"x0", "0.7"}, {"x1", "0.35"}, {"depth", "1.5"}}});
+                  {"x0", a.first}, {"x1", a.second}, {"y0", "0.5"}, {"y1", "0.6"}, {"depth", "1.5"},
+                  {"background", data + "/real/tum_office"}, {"background_frame", "40"}}});
   return s;
 }
 
@@ -148,6 +158,7 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
   matting::ForegroundOptions fo;
   fo.trimap.fusion = fusion;
   fo.time_stages = time_stages;
+  fo.background_frames = kBackgroundFrames;
   matting::ForegroundPipeline pipeline(seq.info(), fo);
   std::vector<std::unique_ptr<MatteMethod>> ms;
   for (const auto& n : names) ms.push_back(make_matte_method(n, Device::CPU));
@@ -248,6 +259,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     auto reader = io::open_sequence((work / s.name).string());
     MatteEvalOptions eo;
     eo.methods = methods();
+    eo.foreground.background_frames = kBackgroundFrames;
     json r = evaluate_matte(*reader, eo);
     r["generated"] = {{"scene", s.scene}, {"frames", s.frames}, {"params", s.params}};
     for (const auto& m : methods())
