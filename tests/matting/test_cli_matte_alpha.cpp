@@ -132,3 +132,31 @@ TEST_F(CliMatteAlpha, MatteStagesAllWritesAlphaAndForegroundOfEveryFrame) {
   EXPECT_FALSE(fs::exists(out.string() + "_c"));
   fs::remove_all(out);
 }
+
+TEST_F(CliMatteAlpha, BenchSoakReportsEveryWindowAndExitCodes) {
+  const fs::path json = fs::temp_directory_path() / ("t3d_soak_" + std::to_string(::getpid()) + ".json");
+  const fs::path csv = fs::temp_directory_path() / ("t3d_soak_" + std::to_string(::getpid()) + ".csv");
+  fs::remove(json);
+  fs::remove(csv);
+  std::string err;
+  // 40 frames: the 15-frame sequence replayed back and forth (0..14, 13..1, 0..11).
+  ASSERT_EQ(run("bench soak --in " + seq_.string() + " --frames 40 --every 10 --method bgsub --json " +
+                    json.string() + " --csv " + csv.string(), &err), 0) << err;
+  std::ifstream f(json);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j.at("frames"), 40);
+  EXPECT_EQ(j.at("alphas"), 40);  // every frame matted once, none lost at the loop turns
+  ASSERT_EQ(j.at("windows").at("rows").size(), 4u);
+  EXPECT_GT(j.at("rss_mib_end").get<double>(), 1.0);
+  std::ifstream c(csv);
+  int lines = 0;
+  for (std::string l; std::getline(c, l);) ++lines;
+  EXPECT_EQ(lines, 5);  // header + 4 windows
+  const std::string base = "bench soak --in " + seq_.string() + " --json " + json.string() + " --force";
+  EXPECT_EQ(run(base + " --frames 0"), 2);
+  EXPECT_EQ(run(base + " --method nonsense"), 2);
+  EXPECT_EQ(run(base + " --warmup 1.5"), 2);
+  EXPECT_EQ(run("bench soak --in /nonexistent/seq --frames 5 --json " + json.string() + " --force"), 3);
+  fs::remove(json);
+  fs::remove(csv);
+}
