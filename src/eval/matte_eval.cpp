@@ -46,6 +46,10 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
   std::map<int, Frame> raw;                       // frames awaiting their stage 1-3 result
   std::map<int, cv::Mat> gt_alpha, trimaps;       // per index, until every method consumed it
   std::vector<Accum> acc(methods.size());
+  // The trimap's own floor: ground truth inside the unknown band, the trimap's label elsewhere.
+  // No matting on this trimap can do better than its MAD and (roughly) its dtSSD, which come from
+  // known pixels labelled wrongly and from the band moving between frames.
+  Accum oracle;
   int evaluated = 0;
 
   auto score = [&](std::size_t m, const MatteOutput& o) {
@@ -76,6 +80,20 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
       gt_alpha[r.index] = as_mat(gt->alpha);
       trimaps[r.index] = as_mat(r.trimap);
       ++evaluated;
+      const cv::Mat& g = gt_alpha[r.index];
+      const cv::Mat& t = trimaps[r.index];
+      cv::Mat oa = g.clone();
+      oa.setTo(0.f, t == 0);
+      oa.setTo(1.f, t == 255);
+      const MatteErrors e = matte_errors(oa, g, t);
+      oracle.mad += e.mad, oracle.mse += e.mse, ++oracle.n;
+      if (oracle.last == r.index - 1) {
+        oracle.dtssd += dtssd(oa, oracle.prev_a, g, oracle.prev_g);
+        ++oracle.nt;
+      }
+      oracle.last = r.index;
+      oracle.prev_a = oa;
+      oracle.prev_g = g.clone();
     }
     const Frame& f = raw.at(r.index);
     for (std::size_t m = 0; m < methods.size(); ++m)
@@ -113,6 +131,9 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
                               {"pwc", s.pwc / n}, {"frames", s.n},
                               {"ms_per_frame", methods[m]->total_ms() / std::max(1, evaluated)}};
   }
+  j["trimap_oracle"] = {{"mad", oracle.mad / std::max(1, oracle.n)},
+                        {"mse", oracle.mse / std::max(1, oracle.n)},
+                        {"dtssd", oracle.dtssd / std::max(1, oracle.nt)}};
   return j;
 }
 

@@ -20,7 +20,9 @@
 #include "eval/matte_methods.h"
 #include "eval/report.h"
 #include "eval/synthetic_io.h"
+#include "core/errors.h"
 #include "io/environment.h"
+#include "io/image_io.h"
 #include "io/output_dir.h"
 #include "io/sequence_reader.h"
 #include "matting/closed_form_foreground.h"
@@ -41,14 +43,45 @@ struct SeqSpec {
   std::string name, scene;
   int frames;
   std::map<std::string, std::string> params;
+  std::string background, foreground, alpha;  // composites: input paths
+  int background_frame = 0;
 };
+
+// An alpha image of 16 or 8 bits (first channel) in [0, 1] (as `tele3d synth` reads it).
+Image<float> read_alpha(const std::string& path) {
+  try {
+    const auto m = io::read_u16(path);
+    Image<float> a(m.width(), m.height(), Device::CPU);
+    for (std::size_t i = 0; i < m.size(); ++i) a.data()[i] = m.data()[i] / 65535.f;
+    return a;
+  } catch (const InputError&) {
+  }
+  const auto c = io::read_color(path);
+  Image<float> a(c.width(), c.height(), Device::CPU);
+  for (std::size_t i = 0; i < c.size(); ++i) a.data()[i] = c.data()[i].r / 255.f;
+  return a;
+}
+
+std::unique_ptr<synth::SequenceGenerator> generator(const SeqSpec& s) {
+  synth::GenOptions g;
+  g.frames = s.frames;
+  g.params = s.params;
+  if (s.scene != "composite") return synth::make_generator(s.scene, g);
+  synth::CompositeInputs in;
+  auto reader = io::open_sequence(s.background);
+  in.background = reader->read(s.background_frame);
+  in.intrinsics = reader->info().intrinsics;
+  in.foreground = io::read_color(s.foreground);
+  in.alpha = read_alpha(s.alpha);
+  return synth::make_composite(std::move(in), g);
+}
 
 std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) {
   std::vector<SeqSpec> s;
   const int actors = quick ? 1 : 7;
   for (int i = 1; i <= actors; ++i)
     s.push_back({"actor-" + std::to_string(i), "actor-" + std::to_string(i), kPersonEnters + scored,
-                 {{"background_frames", std::to_string(kBackgroundFrames)}, {"speed", "2"}}});
+                 {{"background_frames", std::to_string(kBackgroundFrames)}, {"speed", "2"}}, "", "", "", 0});
   // Composites (no background frames of their own): the foreground starts off-screen, is
   // outside the image for the first 30 frames (the background-learning phase, passed to the
   // pipeline) and moves in; `scored` frames with it in view follow (~0.024 width per frame).
@@ -60,12 +93,12 @@ std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) 
                           std::to_string(x_enter - step * kCompositeEnters + step * (cf - 1)));
   };
   const auto a = xs(-0.15);
-  s.push_back({"composite-gt01", "composite", cf, {{"x0", a.first}, {"x1", a.second}}});
+  s.push_back({"composite-gt01", "composite", cf, {{"x0", a.first}, {"x1", a.second}},
+               data + "/real/tum_office", m + "/input/GT01.png", m + "/gt/GT01.png", 0});
   if (!quick)
     s.push_back({"composite-gt04", "composite", cf,
-                 {{"foreground", m + "/input/GT04.png"}, {"alpha", m + "/gt/GT04.png"},
-                  {"x0", a.first}, {"x1", a.second}, {"y0", "0.5"}, {"y1", "0.6"}, {"depth", "1.5"},
-                  {"background", data + "/real/tum_office"}, {"background_frame", "40"}}});
+                 {{"x0", a.first}, {"x1", a.second}, {"y0", "0.5"}, {"y1", "0.6"}, {"depth", "1.5"}},
+                 data + "/synthetic/icl_livingroom", m + "/input/GT04.png", m + "/gt/GT04.png", 0});
   return s;
 }
 
@@ -251,10 +284,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
   std::map<std::string, std::map<std::string, double>> sum;  // method -> metric -> sum
   const std::vector<std::string> keys{"mad", "mse", "grad", "conn", "dtssd", "messddt", "f_measure", "ms_per_frame"};
   for (const SeqSpec& s : specs) {
-    synth::GenOptions g;
-    g.frames = s.frames;
-    g.params = s.params;
-    auto gen = synth::make_generator(s.scene, g);
+    auto gen = generator(s);
     write_synthetic_sequence(*gen, work / s.name, true);
     auto reader = io::open_sequence((work / s.name).string());
     MatteEvalOptions eo;
