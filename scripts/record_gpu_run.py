@@ -43,5 +43,9 @@ if bench.exists():
     for b in j.get('benchmarks', []):
         if b.get('aggregate_name') == 'median':
             lines.append(f"| {b['run_name']} | {b['real_time']:.4f} |")
+logs = out / f'logs-{tag}'
+logs.mkdir(exist_ok=True)
+for f in sorted(run.glob('*_device_tests.log')):
+    (logs / f.name).write_text(f.read_text())
 (out / f'run-{tag}.md').write_text('\n'.join(lines) + '\n')
 print('\n'.join(lines))
