@@ -209,9 +209,10 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
       run.mask_depth[r.index] = r.mask_depth.clone();
       run.mask[r.index] = r.mask.clone();
     }
-    // Matting from two frames before `from` (temporal needs a previous alpha) to `to`.
-    if (r.index >= std::max(pipeline.background_frames(), from - 2) && r.index <= to + 1) {
-      ++run.matted;
+    // Matting on the background-learning frames (freecam learns from them; cheap for the
+    // others) and from two frames before `from` (temporal needs a previous alpha) to `to`.
+    if (r.background_frame || (r.index >= from - 2 && r.index <= to + 1)) {
+      run.matted += !r.background_frame;
       for (std::size_t m = 0; m < ms.size(); ++m) keep(m, ms[m]->push(raw.at(r.index), r));
     }
     raw.erase(raw.begin(), raw.lower_bound(r.index - 1));
