@@ -31,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 struct SoakArgs {
   std::string in, json, csv, backend = "cpu", method = "temporal";
-  int frames = 1000, every = 100;
+  int frames = 1000, every = 0;  // 0: one replay period, so every window holds the same content
   double warmup = 0.1;
   bool force = false;
 };
@@ -69,7 +69,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 void run_soak(const SoakArgs& a) {
   if (a.frames < 1) throw UsageError("--frames must be >= 1");
-  if (a.every < 1) throw UsageError("--every must be >= 1");
+  if (a.every < 0) throw UsageError("--every must be >= 0");
   if (!(a.warmup >= 0 && a.warmup < 1)) throw UsageError("--warmup must be in [0, 1)");
   if (a.json.empty() && a.csv.empty()) throw UsageError("give --json and/or --csv");
   const Device device = device_from_string(a.backend);
@@ -101,13 +101,14 @@ void run_soak(const SoakArgs& a) {
     consume(method->push(raw.at(r.index), r));
   };
   const int period = 2 * (info.frames - 1);
+  const int every = a.every > 0 ? a.every : period;
   Clock::time_point t0 = Clock::now();
   int window_start = 0;
   for (int i = 0; i < a.frames; ++i) {
     const int k = i % period, src = k < info.frames ? k : period - k;
     raw.emplace(i, copy_frame(video[src], i, i * dt));
     if (auto r = pipeline.push(copy_frame(video[src], i, i * dt))) push_result(*r);
-    if ((i + 1) % a.every == 0 || i + 1 == a.frames) {
+    if ((i + 1) % every == 0 || i + 1 == a.frames) {
       if (i + 1 == a.frames) {
         if (auto r = pipeline.flush()) push_result(*r);
         consume(method->flush());
@@ -139,6 +140,13 @@ void run_soak(const SoakArgs& a) {
   mean /= double(y.size());
   const double rss_warm = windows[w0].rss_mib, rss_end = windows.back().rss_mib;
   const double growth = (rss_end - rss_warm) / rss_warm;
+  // Peak RSS of the second half of the post-warm-up windows against the first half's: the
+  // allocator gives memory back between frames, so single samples swing with the content.
+  double peak1 = 0, peak2 = 0;
+  const std::size_t mid = w0 + (windows.size() - w0) / 2;
+  for (std::size_t w = w0; w < windows.size(); ++w)
+    (w < mid ? peak1 : peak2) = std::max(w < mid ? peak1 : peak2, windows[w].rss_mib);
+  const double peak_growth = peak1 > 0 && peak2 > 0 ? (peak2 - peak1) / peak1 : 0.0;
   const double s = slope(x, y);  // ms per frame, per frame
   const double span = x.size() > 1 ? x.back() - x.front() : 0.0;
   const double drift = mean > 0 ? s * span / mean : 0.0;
@@ -153,7 +161,7 @@ void run_soak(const SoakArgs& a) {
   j["alphas"] = done;
   j["method"] = a.method;
   j["backend"] = a.backend;
-  j["every"] = a.every;
+  j["every"] = every;
   j["warmup_frames"] = warm_frames;
   j["ms_per_frame_mean"] = mean;
   j["fps_mean"] = mean > 0 ? 1000.0 / mean : 0.0;
@@ -163,7 +171,8 @@ void run_soak(const SoakArgs& a) {
   j["rss_mib_end"] = rss_end;
   j["rss_mib_min_max_after_warmup"] = {rss_min, rss_max};
   j["rss_growth_after_warmup"] = growth;
-  j["checks"] = {{"rss_growth_below_5_percent", growth < 0.05},
+  j["rss_peak_growth_second_vs_first_half"] = peak_growth;
+  j["checks"] = {{"rss_growth_below_5_percent", growth < 0.05 && peak_growth < 0.05},
                  {"time_drift_below_5_percent", std::fabs(drift) < 0.05},
                  {"every_frame_matted", done == a.frames}};
   nlohmann::json rows = nlohmann::json::array();
@@ -191,7 +200,7 @@ void setup_soak(CLI::App& sub) {
   sub.add_option("--frames", a->frames, "frames to run (default 1000)");
   sub.add_option("--backend", a->backend, "cpu | cuda");
   sub.add_option("--method", a->method, "stage-4 matting method (default temporal)");
-  sub.add_option("--every", a->every, "frames per reported window (default 100)");
+  sub.add_option("--every", a->every, "frames per reported window (default 0: one replay period, 2*(n-1))");
   sub.add_option("--warmup", a->warmup, "fraction of the frames excluded as warm-up (default 0.1)");
   sub.add_option("--json", a->json, "result file");
   sub.add_option("--csv", a->csv, "per-window rows (end_frame, ms_per_frame, rss_mib)");
