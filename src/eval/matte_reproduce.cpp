@@ -246,6 +246,9 @@ json gpu_entries(const fs::path& dir) {
     for (const auto& b : j["benchmarks"]) {
       const std::string name = b.value("name", "");
       if (name.find("/cuda") == std::string::npos || !b.contains("real_time")) continue;
+      // With repetitions: the median only (not the mean, stddev or cv aggregates).
+      const std::string agg = b.value("aggregate_name", "");
+      if (!agg.empty() && agg != "median") continue;
       double t = b["real_time"].get<double>();
       const std::string unit = b.value("time_unit", "ns");
       t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
