@@ -79,17 +79,17 @@ TEST(FilterMethods, BadOptionsAreUsageErrors) {
   EXPECT_NO_THROW(baselines::make_filter("msda", {{"scales", "3,9,17"}, {"t_cov", "2"}}, Device::CPU));
 }
 
-// CLI: bad method / negative sigma -> exit code 2 and no output folder.
+// CLI: bad method / negative sigma -> exit code 2 and no output folder. The input is a one-frame
+// synthetic wall made with `tele3d synth`, so the test needs no shared data.
 TEST(FilterCli, ExitCodes) {
   const char* bin = std::getenv("TELE3D_BIN");
-  const char* data = std::getenv("TELE3D_DATA");
   if (!bin || !std::filesystem::exists(bin)) GTEST_SKIP() << "TELE3D_BIN not set or not built";
-  if (!data || !std::filesystem::exists(std::string(data) + "/real/walls_seq"))
-    GTEST_SKIP() << "TELE3D_DATA/real/walls_seq absent";
-  const auto out = std::filesystem::temp_directory_path() / "t3d_depth_cli_test";
-  std::filesystem::remove_all(out);
-  const std::string base = std::string(bin) + " -q filter --in " + data + "/real/walls_seq --last 0 --out " + out.string();
   auto code = [](const std::string& cmd) { return WEXITSTATUS(std::system((cmd + " 2>/dev/null").c_str())); };
+  const auto tmp = std::filesystem::temp_directory_path() / "t3d_depth_cli_test";
+  std::filesystem::remove_all(tmp);
+  const auto in = tmp / "in", out = tmp / "out";
+  ASSERT_EQ(code(std::string(bin) + " -q synth --scene thesis-wall-1.0 --frames 1 --width 160 --height 120 --out " + in.string()), 0);
+  const std::string base = std::string(bin) + " -q filter --in " + in.string() + " --out " + out.string();
   EXPECT_EQ(code(base + " --method nope"), 2);
   EXPECT_EQ(code(base + " --method msda --param sigma_d=-1"), 2);
   EXPECT_EQ(code(base + " --method msda --param t_cov"), 2);
@@ -97,5 +97,5 @@ TEST(FilterCli, ExitCodes) {
   EXPECT_EQ(code(base + " --method msda --debug"), 0);
   EXPECT_TRUE(std::filesystem::exists(out / "debug" / "labels" / "000000.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "depth" / "000000.png"));
-  std::filesystem::remove_all(out);
+  std::filesystem::remove_all(tmp);
 }
