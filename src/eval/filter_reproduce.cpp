@@ -355,7 +355,11 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
   const std::string cpu_name = env.value("cpu", std::string("unknown CPU"));
   const std::string gpu_name = gpu_here ? cuda_device_name()
                                : gpu_file.contains("device") ? gpu_file["device"].get<std::string>()
-                                                             : std::string();
+                               // scripts/record_gpu_run.py stamps the card into the benchmark context
+                               : gpu_file.contains("context") && gpu_file["context"].contains("gpu")
+                                   ? gpu_file["context"]["gpu"].get<std::string>() + ", commit " +
+                                         gpu_file["context"].value("tele3d_commit", std::string("?"))
+                                   : std::string();
   auto gpu_cell = [&](const char* timing_key, const std::string& bench_name) -> std::string {
     if (timing["gpu"].is_object()) {
       const json& st = timing["gpu"]["msda_stages"];
