@@ -9,6 +9,7 @@
 
 #include "baselines/filter_methods.h"
 #include "command_registry.h"
+#include "io/cli_options.h"
 #include "core/errors.h"
 #include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
@@ -26,19 +27,9 @@ struct AblationArgs {
   bool force = false;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-
 void run(const AblationArgs& a) {
   using namespace t3d;
-  const auto variants = split(a.variants);
+  const auto variants = io::split_list(a.variants);
   if (variants.empty()) throw UsageError("--variants: empty list");
   for (const auto& v : variants) eval::check_method_name(v);  // UsageError if bad
   if (a.frames < 0) throw UsageError("--frames must be >= 0");

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "command_registry.h"
+#include "io/cli_options.h"
 #include "core/errors.h"
 #include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
@@ -17,20 +18,11 @@ struct EvalFilterArgs {
   bool force = false, no_meshes = false;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 void run(const EvalFilterArgs& a) {
   using namespace t3d;
   const Device device = a.backend == "cuda" ? Device::CUDA : Device::CPU;
   eval::FilterEvalOptions o;
-  o.methods = a.methods.empty() ? eval::available_methods() : split_list(a.methods);
+  o.methods = a.methods.empty() ? eval::available_methods() : io::split_list(a.methods);
   if (o.methods.empty()) throw UsageError("--methods: empty list");
   for (const auto& m : o.methods) {
     try {

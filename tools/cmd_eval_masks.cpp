@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "command_registry.h"
+#include "io/cli_options.h"
 #include "core/errors.h"
 #include "eval/masks_eval.h"
 #include "eval/report.h"
@@ -31,8 +32,7 @@ struct EvalMasksArgs {
 void run_eval_masks(const EvalMasksArgs& a) {
   eval::MasksEvalOptions o;
   o.fusions.clear();
-  std::stringstream ss(a.fusion);
-  for (std::string f; std::getline(ss, f, ',');) o.fusions.push_back(matting::fusion_from_string(f));
+  for (const auto& f : io::split_list(a.fusion)) o.fusions.push_back(matting::fusion_from_string(f));
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;

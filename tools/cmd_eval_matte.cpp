@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "eval/matte_eval.h"
 #include "eval/matte_methods.h"
+#include "io/cli_options.h"
 #include "eval/report.h"
 #include "io/sequence_reader.h"
 #include "progress.h"
@@ -24,9 +25,7 @@ struct EvalMatteArgs {
 
 void run_eval_matte(const EvalMatteArgs& a) {
   eval::MatteEvalOptions o;
-  std::stringstream ss(a.methods);
-  for (std::string m; std::getline(ss, m, ',');)
-    if (!m.empty()) o.methods.push_back(m);
+  o.methods = io::split_list(a.methods);
   for (const auto& m : o.methods) eval::make_matte_method(m, Device::CPU);  // UsageError early
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");

@@ -7,6 +7,14 @@
 
 namespace t3d::io {
 
+std::vector<std::string> split_list(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, separator);)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 Intrinsics parse_intrinsics(const std::string& text) {
   std::string s = text;
   for (char& c : s)

@@ -16,6 +16,9 @@ namespace t3d::io {
 // "fx,fy,cx,cy" (commas or spaces) -> Intrinsics; UsageError when malformed, non-finite or fx,fy <= 0.
 Intrinsics parse_intrinsics(const std::string& text);
 
+// "a,b,,c" -> {"a", "b", "c"} (empty items dropped).
+std::vector<std::string> split_list(const std::string& text, char separator = ',');
+
 // ["k=v", ...] -> {k: v}; UsageError for an item without '=' or a repeated key.
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& items);
 // A parameter value as a number; UsageError naming the key when it is not one.
