@@ -23,7 +23,7 @@ struct MsdaOptions {
   float sigma_d = 9.f;       // thesis: 9; mm at depth sigma_d_ref_m, scaled with the step
   float sigma_d_ref_m = 1.f; // depth (m) where sigma_d holds in mm; 0 = fixed mm at all depths
   float sigma_e = 30.f;      // thesis: 30; degrees of angular deviation
-  int direction = kernels::kDirCross;  // 0 off (f_e = 1), 1 cross (thesis' min), 2 gradient
+  int direction = kernels::kDirCross;  // 0 off (f_e = 1), 1 cross (thesis' min), 2 gradient, 3 tangent
   bool multiscale = true;    // false: every pixel uses the largest scale (ablation)
   float dog_sigma = 1.f;     // derivative-of-Gaussian sigma (px) of the gradients
   float coherence_min = 0.3f;  // below: no predominant direction, f_e = 1

@@ -182,7 +182,7 @@ TEST(MsdaParity, CpuEqualsCuda) {
   };
   auto raw = test::render(W, H, z, 5.0, 9);
   for (int i = 0; i < 40; ++i) raw((i * 37) % W, (i * 53) % H) = 0;
-  for (int dir : {0, 1, 2}) {
+  for (int dir : {0, 1, 2, 3}) {
     MsdaOptions o;
     o.direction = dir;
     MsdaPipeline pc(o, Device::CPU), pg(o, Device::CUDA);
@@ -206,7 +206,7 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
   auto z = [](int x, int y) { return 1700.0 + 1.2 * x - 0.5 * y + (x > 70 ? 200.0 : 0.0); };
   auto raw = test::render(W, H, z, 3.0, 11);
   for (int i = 0; i < 30; ++i) raw((i * 41) % W, (i * 29) % H) = 0;
-  for (int dir : {1, 2}) {
+  for (int dir : {1, 2, 3}) {
     MsdaOptions o;
     o.taps = 0;
     o.direction = dir;
@@ -238,7 +238,7 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
             if ((e.x != 0 || e.y != 0) && (dx != 0 || dy != 0)) {
               const double len = std::hypot(dx, dy), ux = dx / len, uy = dy / len;
               const double c1 = std::abs(ux * e.x + uy * e.y), c2 = std::abs(uy * e.x - ux * e.y);
-              const double m = dir == 1 ? std::min(c1, c2) : c2;
+              const double m = dir == 1 ? std::min(c1, c2) : dir == 2 ? c2 : c1;
               w *= std::exp(-0.5 * std::pow(m / sin_e, 2));
             }
             sum += val * w;

@@ -104,7 +104,8 @@ std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, 
         const double ux = len > 0 ? t.dx / len : 0.0, uy = len > 0 ? t.dy / len : 0.0;
         const double c1 = std::fabs(ux * ex + uy * ey);  // |v.e1|, v the unit vector p -> q
         const double c2 = std::fabs(uy * ex - ux * ey);  // |v.e2|, e2 = (-e1y, e1x)
-        const double m = direction == kernels::kDirCross ? std::min(c1, c2) : c2;
+        const double m = direction == kernels::kDirCross ? std::min(c1, c2)
+                         : direction == kernels::kDirTangent ? c1 : c2;
         const bool centre = t.dx == 0 && t.dy == 0;
         fe[std::size_t(B) * b0 + std::size_t(b) * n + i] =
             centre ? 1.f : float(std::exp(-0.5 * (m * inv_sin) * (m * inv_sin)));

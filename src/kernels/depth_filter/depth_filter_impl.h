@@ -346,7 +346,7 @@ struct Eigen2 {
   }
 };
 
-enum DirectionMode : int { kDirOff = 0, kDirCross = 1, kDirGradient = 2 };
+enum DirectionMode : int { kDirOff = 0, kDirCross = 1, kDirGradient = 2, kDirTangent = 3 };
 
 // One sample of a filtering window: offset, as ints and as floats (the slope term).
 struct Tap {
@@ -405,8 +405,8 @@ struct MsdaFilterParams {
 // instead of preferring neighbours that share p's noise, which otherwise keeps the noise);
 // with the quantization step (z/z_ref)^2. f_e = exp(-(m / sin(sigma_e))^2 / 2) where m is the
 // sine of the angle between v and the nearest eigen axis (cross: min(|v.e1|, |v.e2|)) or
-// between v and the e1 axis (gradient: |v.e2|), tabulated per tap and e1 bin (fe above; 1 at
-// the centre). Holes and noise pixels exclude themselves.
+// between v and the e1 axis (gradient: |v.e2|) or the e2 axis (tangent: |v.e1|, along the
+// stripes), tabulated per tap and e1 bin (fe above; 1 at the centre). Holes and noise pixels exclude themselves.
 // Windows larger than the tap budget are sampled by a point-symmetric stratified jittered
 // pattern (one tap per k x k cell; make_tap_tables): symmetric, so planes stay unbiased, and
 // jittered, so quantization stripes of any period and direction do not alias.
