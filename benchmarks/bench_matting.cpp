@@ -53,6 +53,24 @@ void temporal(benchmark::State& state, Device d) {
   }
   TemporalMatting tm;
   for (auto _ : state) benchmark::DoNotOptimize(tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, d));
+  // Size of the work, to read the time against (the slowest block's CG sets the GPU time).
+  state.counters["blocks"] = double(tm.last_plan().blocks.size());
+  state.counters["windows"] = double(tm.last_plan().windows.size());
+  state.counters["vars"] = double(tm.last_plan().num_vars);
+  state.counters["max_cg_iter"] = double(tm.stats().max_iterations);
+}
+
+// The host part of a temporal matting frame: partition of the trimap and the block plan.
+void temporal_plan(benchmark::State& state) {
+  const Scene h = make_scene();
+  const ImageView<const std::uint8_t> tv[3] = {h.trimap[0].cview(), h.trimap[1].cview(), h.trimap[2].cview()};
+  const TemporalMattingOptions o;
+  PlanOptions po;
+  po.margin = o.margin;
+  po.max_margin = o.max_margin;
+  po.spatial_windows = o.spatial_windows;
+  po.knn_windows = true;
+  for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
 
 void closed_form_global(benchmark::State& state) {
@@ -63,6 +81,9 @@ void closed_form_global(benchmark::State& state) {
 T3D_BENCH_REGISTER(matting)() {
   bench::register_on_devices("matting/closed_form_blocks_640x480", closed_form_blocks);
   bench::register_on_devices("matting/temporal_640x480", temporal);
+  benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", temporal_plan)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("matting/closed_form_global_640x480/cpu", closed_form_global)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
