@@ -48,6 +48,9 @@ std::vector<float> make_direction_tables(const std::vector<kernels::Tap>& taps, 
                                          double sigma_e_deg, kernels::MsdaFilterParams& p);
 
 namespace cpu {
+// The CPU launchers run some stages on 8 pixels at once (AVX2, where the CPU has it) with the
+// per-pixel functors' exact operations; false forces the plain per-pixel functors (tests compare).
+void set_vector_paths(bool on);
 void bilateral_kinfu(ImageView<const std::uint16_t>, ImageView<std::uint16_t>, int, const float*,
                      const float*, int);
 void msda_multiscale(ImageView<const std::uint16_t>, ImageView<kernels::Moments>,
