@@ -174,10 +174,11 @@ TemporalMattingOptions temporal_options(const std::string& spec) {
     else if (k == "knn_weight") o.knn_weight = val;
     else if (k == "warm_start") o.warm_start = val != 0;
     else if (k == "feature_blur") o.feature_blur = val != 0;
+    else if (k == "band_union") o.band_union = int(val);
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
-                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur)");
+                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union)");
     pos = next;
   }
   validate(o);

@@ -11,6 +11,7 @@
 //  * summary.md with the target checks.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,11 @@ struct ReproduceMatteOptions {
   std::string data_dir;               // default: $TELE3D_DATA or ../shared/data
   bool quick = false;                 // actor-1 and one composite, fewer frames
   int scored_frames = 0;              // person frames scored per actor (0: 12, quick 8)
+  // Variant studies: the methods of the metric table (empty: the default list) and, with
+  // metrics_only, no Table 4.1 / figures; summary.md then lists each method's ratios to
+  // closed-form (closed-form is added when missing).
+  std::vector<std::string> methods;
+  bool metrics_only = false;
 };
 
 // Writes everything under opt.out (replaced atomically); returns the summary JSON.

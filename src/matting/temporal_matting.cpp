@@ -27,6 +27,8 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError(std::string("temporal matting") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("temporal matting: max_iter must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("temporal matting: tol must be positive");
+  if (o.band_union < kBandUnionOff || o.band_union > kBandUnionAll)
+    throw UsageError("temporal matting: band_union must be 0, 1 or 2");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
@@ -63,6 +65,22 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
     if (fr[t].trimap->device() != Device::CPU) tri_host[t] = fr[t].trimap->to(Device::CPU);
     tv[t] = fr[t].trimap->device() == Device::CPU ? fr[t].trimap->view() : tri_host[t].cview();
   }
+  const ImageView<const std::uint8_t> own_cur = tv[1];
+  // band_union: the neighbours' unknowns added to the current frame's (or every frame's) trimap.
+  Image<std::uint8_t> tri_union[3];
+  if (opt_.band_union != kBandUnionOff && (prev_in.trimap || next_in.trimap)) {
+    for (int t = 0; t < 3; ++t) {
+      if (t != 1 && opt_.band_union != kBandUnionAll) continue;
+      ImageView<const std::uint8_t> others[2];
+      int n = 0;
+      for (int s = 0; s < 3; ++s)
+        if (s != t) others[n++] = tv[s];
+      tri_union[t] = Image<std::uint8_t>(W, H, Device::CPU);
+      union_unknown_band(tv[t], others, n, tri_union[t].view());
+    }
+    for (int t = 0; t < 3; ++t)
+      if (!tri_union[t].empty()) tv[t] = tri_union[t].cview();
+  }
   const auto rects = partition_trimap(tv[1], opt_.partition);
   PlanOptions po;
   po.margin = opt_.margin;
@@ -78,9 +96,14 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   f.current = 1;
   for (int t = 0; t < 3; ++t) {
     if (fr[t].color->device() != device) col_d[t] = fr[t].color->to(device);
-    if (fr[t].trimap->device() != device) tri_d[t] = fr[t].trimap->to(device);
     f.color[t] = fr[t].color->device() == device ? fr[t].color->cview() : col_d[t].cview();
-    f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
+    if (!tri_union[t].empty()) {
+      if (device != Device::CPU) tri_d[t] = tri_union[t].to(device);
+      f.trimap[t] = device == Device::CPU ? tri_union[t].cview() : tri_d[t].cview();
+    } else {
+      if (fr[t].trimap->device() != device) tri_d[t] = fr[t].trimap->to(device);
+      f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
+    }
   }
   Image<Rgb8> feat[3];
   if (opt_.feature_blur)
@@ -107,7 +130,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   sp.tol = opt_.tol;
   fill_mk_table(sp, opt_.sigma);
   Image<float> init(W, H, Device::CPU);
-  for (std::size_t i = 0; i < init.size(); ++i) init.data()[i] = tv[1].data[i] == 255 ? 1.f : 0.f;
+  for (std::size_t i = 0; i < init.size(); ++i) init.data()[i] = own_cur.data[i] == 255 ? 1.f : 0.f;
   Image<float> alpha = init.to(device);
   solver_->solve(plan_, f, sp, alpha.view(), device);
   synchronize(device);

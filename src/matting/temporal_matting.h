@@ -47,6 +47,13 @@
 
 namespace t3d {
 
+// How the unknowns of the neighbouring frames enter the current frame's trimap (band_union).
+enum BandUnion : int {
+  kBandUnionOff = 0,      // each frame of the sub-volume keeps its own trimap (thesis-literal)
+  kBandUnionCurrent = 1,  // current frame: unknown where any of the 3 frames is unknown (default)
+  kBandUnionAll = 2,      // all 3 frames: unknown where any of the 3 frames is unknown
+};
+
 struct TemporalMattingOptions {
   double epsilon = 1e-7;       // colour-line regulariser of each window [0, 1]
   double lambda = 100.0;       // weight of the trimap constraints (0, 1e6]
@@ -61,6 +68,7 @@ struct TemporalMattingOptions {
   double previous_alpha_weight = 3.0;  // pull of each unknown towards the previous frame's solved
                                        // alpha along its KNN links (beyond the thesis) [0, 1e6]
   bool warm_start = true;      // CG starts from the previous frame's alpha
+  int band_union = kBandUnionCurrent;  // unknown band of the frames in the system (see above)
   PartitionOptions partition;  // 32x24 at 640x480, split above 100 unknowns
   int margin = 6;              // px of context around each block [0, 32]
   int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]

@@ -29,4 +29,9 @@ void scaled_block_size(int width, int height, const PartitionOptions& opt, int& 
 std::vector<BlockRect> partition_trimap(ImageView<const std::uint8_t> trimap,
                                         const PartitionOptions& opt = {});
 
+// out(x, y) = 128 where own(x, y) is known but some others[i](x, y) is unknown; own(x, y)
+// elsewhere (the union of the unknown bands, known labels kept outside it). All same size.
+void union_unknown_band(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others,
+                        int count, ImageView<std::uint8_t> out);
+
 }  // namespace t3d

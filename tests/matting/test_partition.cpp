@@ -71,3 +71,31 @@ TEST(Partition, BlockSizeScalesWithResolution) {
   }
   EXPECT_EQ(area, 100L * 70L);
 }
+
+// The band union (temporal matting's band_union): unknown wherever any frame is unknown; the
+// frame's own known label elsewhere (checked pixel by pixel against the definition).
+TEST(Partition, BandUnionContainsEveryFramesBandAndKeepsKnownLabels) {
+  const int W = 40, H = 30;
+  Image<std::uint8_t> own(W, H), a(W, H), b(W, H), out(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      own(x, y) = x < 15 ? 0 : x < 18 ? 128 : 255;
+      a(x, y) = x < 12 ? 0 : x < 16 ? 128 : 255;            // band moved left
+      b(x, y) = (x + y) % 7 == 0 ? 200 : (x < 20 ? 0 : 255);  // scattered unknowns, other labels
+    }
+  const ImageView<const std::uint8_t> others[2] = {a.cview(), b.cview()};
+  union_unknown_band(own.cview(), others, 2, out.view());
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const bool unk = own(x, y) == 128 || a(x, y) == 128 || b(x, y) == 200;
+      if (unk) {
+        EXPECT_TRUE(out(x, y) != 0 && out(x, y) != 255) << x << "," << y;
+      } else {
+        EXPECT_EQ(out(x, y), own(x, y)) << x << "," << y;
+      }
+      if (own(x, y) == 128) EXPECT_EQ(out(x, y), 128);  // own unknown values unchanged
+    }
+  Image<std::uint8_t> small(W - 1, H);
+  const ImageView<const std::uint8_t> bad[1] = {small.cview()};
+  EXPECT_THROW(union_unknown_band(own.cview(), bad, 1, out.view()), std::invalid_argument);
+}

@@ -99,6 +99,62 @@ TEST_P(Temporal, LowerFlickerThanPerFrameClosedForm) {
   EXPECT_LE(mad(at), mad(ac) * 1.05 + 1e-5);
 }
 
+// A static soft edge (6 px ramp) whose trimap band flickers between 2 and 4 px half-width from
+// frame to frame, as the trimaps of stages 1-3 do: with band 2 the ramp's ends are labelled
+// known (wrongly) and switch to solved alpha in the next frame, flicker every method on these
+// trimaps shares. The band union (default) lets the flickering pixels be solved in every frame:
+// lower full-image dtSSD than both the own-trimap variant (band_union 0) and closed-form, at no
+// higher full-image MAD against the ground truth.
+TEST_P(Temporal, BandUnionSmoothsTrimapFlicker) {
+  const int n = 6;
+  std::vector<test::SyntheticMatte> f;
+  for (int i = 0; i < n; ++i) f.push_back(test::soft_disk(96, 72, 22.f, 6.f, i % 2 ? 2.f : 4.f, 2.f, 200 + i));
+  std::vector<Image<Rgb8>> c;
+  std::vector<Image<std::uint8_t>> t;
+  for (auto& s : f) {
+    c.push_back(on_device(s.color));
+    t.push_back(on_device(s.trimap));
+  }
+  TemporalMattingOptions own;
+  own.band_union = kBandUnionOff;
+  TemporalMatting tm, tm_own(own);
+  ClosedFormOptions cf;
+  cf.solver = ClosedFormSolver::Blocks;
+  std::vector<Image<float>> au, ao, ac;
+  for (int i = 0; i < n; ++i) {
+    const MatteFrame prev = i > 0 ? MatteFrame{&c[i - 1], &t[i - 1]} : MatteFrame{};
+    const MatteFrame next = i + 1 < n ? MatteFrame{&c[i + 1], &t[i + 1]} : MatteFrame{};
+    au.push_back(tm.process(prev, {&c[i], &t[i]}, next, device()).to(Device::CPU));
+    ao.push_back(tm_own.process(prev, {&c[i], &t[i]}, next, device()).to(Device::CPU));
+    ac.push_back(closed_form_matte(c[i], t[i], cf, device()).to(Device::CPU));
+  }
+  auto mad = [&](const std::vector<Image<float>>& a) {  // full image, against the ground truth
+    double acc = 0;
+    for (int i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < a[i].size(); ++k) acc += std::abs(a[i].data()[k] - f[i].alpha.data()[k]);
+    return acc / (n * a[0].size());
+  };
+  auto dtssd = [&](const std::vector<Image<float>>& a) {  // static ground truth: g_t - g_t-1 = 0
+    double acc = 0;
+    for (int i = 1; i < n; ++i) {
+      double s = 0;
+      for (std::size_t k = 0; k < a[i].size(); ++k) {
+        const double d = a[i].data()[k] - a[i - 1].data()[k];
+        s += d * d;
+      }
+      acc += std::sqrt(s / a[i].size()) * 100;
+    }
+    return acc / (n - 1);
+  };
+  const double dt_u = dtssd(au), dt_o = dtssd(ao), dt_c = dtssd(ac);
+  std::printf("dtSSD union %.4f own trimap %.4f closed-form %.4f; MAD %.5f %.5f %.5f\n", dt_u, dt_o,
+              dt_c, mad(au), mad(ao), mad(ac));
+  EXPECT_LT(dt_u, 0.7 * dt_o);
+  EXPECT_LT(dt_u, 0.7 * dt_c);
+  EXPECT_LE(mad(au), mad(ao));
+  EXPECT_LE(mad(au), mad(ac));
+}
+
 TEST_P(Temporal, NoSeamsAtBlockBorders) {
   // Error against the ground truth within 2 px of a block border is no higher than elsewhere
   // (15 % slack for sampling).
