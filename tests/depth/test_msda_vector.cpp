@@ -1,10 +1,12 @@
 // The CPU launchers' 8-pixel vector paths (AVX2) against the plain per-pixel functors, which are
 // what the CUDA backend runs: every map and the output must be bitwise equal. Scenes with holes,
 // depth edges, image borders, widths that are not multiples of 8, and every option that changes
-// the per-tap math. (Where the CPU lacks AVX2 both runs take the scalar path and agree trivially.)
+// the per-tap math; the vector run on 3 threads, the scalar one on 1. (Where the CPU lacks AVX2 both runs take the scalar path and agree trivially.)
 #include <gtest/gtest.h>
 
 #include <cstring>
+
+#include <omp.h>
 
 #include "depth/msda.h"
 #include "kernels/depth_filter/depth_filter.h"
@@ -22,12 +24,17 @@ struct Maps {
   Image<Vec2f> e1, grad;
 };
 
-Maps run(const Image<std::uint16_t>& raw, const MsdaOptions& o, bool vector_paths) {
+// threads: the integral images are summed in one row block per thread, so 1 vs 3 threads also
+// checks the blocks' offsets.
+Maps run(const Image<std::uint16_t>& raw, const MsdaOptions& o, bool vector_paths, int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
   cpu::set_vector_paths(vector_paths);
   MsdaPipeline p(o, Device::CPU);
   Maps m{Image<std::uint16_t>(raw.width(), raw.height(), Device::CPU), {}, {}, {}, {}, {}};
   p.run(raw.view(), m.out.view(), 1000.f);
   cpu::set_vector_paths(true);
+  omp_set_num_threads(saved);
   m.scale = p.scale().to(Device::CPU);
   m.labels = p.labels().to(Device::CPU);
   m.center = p.center().to(Device::CPU);
@@ -79,7 +86,7 @@ TEST(MsdaVectorPaths, EqualScalarFunctors) {
     for (const V& v : variants) {
       MsdaOptions o;
       v.set(o);
-      const Maps a = run(raw, o, true), b = run(raw, o, false);
+      const Maps a = run(raw, o, true, 3), b = run(raw, o, false, 1);
       expect_bitwise(a.scale, b.scale, "scale", v.name);
       expect_bitwise(a.labels, b.labels, "labels", v.name);
       expect_bitwise(a.center, b.center, "center", v.name);

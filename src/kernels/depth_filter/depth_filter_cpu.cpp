@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <atomic>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -28,28 +31,56 @@ bool use_avx2() {
 }
 
 // Integral image I(x+1, y+1) = sum over x' <= x, y' <= y of value(x', y'); row 0 / column 0 zero.
-// Integer sums: the result does not depend on the order (same as the CUDA scan). Pass 1: row
-// prefix sums, rows over threads; pass 2: column sums, strips of 64 columns over threads (one
-// parallel region, each thread walks its strip down the rows).
+// Integer sums: the result does not depend on the order (same as the CUDA scan). One pass per
+// row block (a thread each): I(., y+1) = I(., y) + running row sum, the block's first row starting
+// from zero; then every block but the first adds the true integral row above it (the blocks'
+// last rows summed in order). ~1.5 passes over the image instead of a row pass plus a column pass.
 template <class T, class F>
 void integral(int w, int h, ImageView<T> I, const F& value) {
   for (int x = 0; x <= w; ++x) I(x, 0) = T{};
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < h; ++y) {
-    T run{};
-    I(0, y + 1) = T{};
-    for (int x = 0; x < w; ++x) {
-      run.add(value(x, y));
-      I(x + 1, y + 1) = run;
+  int blocks = 1;
+#ifdef _OPENMP
+  blocks = omp_get_max_threads();
+#endif
+  blocks = blocks < 1 ? 1 : (blocks > h ? (h > 0 ? h : 1) : blocks);
+  auto y_begin = [&](int b) { return int((long long)h * b / blocks); };
+#pragma omp parallel for schedule(static, 1) num_threads(blocks)
+  for (int b = 0; b < blocks; ++b) {
+    const int y0 = y_begin(b), y1 = y_begin(b + 1);
+    for (int y = y0; y < y1; ++y) {
+      T run{};
+      T* out = I.row(y + 1);
+      const T* above = y > y0 ? I.row(y) : nullptr;
+      out[0] = T{};
+      for (int x = 0; x < w; ++x) {
+        run.add(value(x, y));
+        T v = run;
+        if (above) v.add(above[x + 1]);
+        out[x + 1] = v;
+      }
     }
   }
-  constexpr int kStrip = 64;
-  const int strips = (w + kStrip - 1) / kStrip;
-#pragma omp parallel for schedule(static)
-  for (int sidx = 0; sidx < strips; ++sidx) {
-    const int xa = 1 + sidx * kStrip, xb = xa + kStrip < w + 1 ? xa + kStrip : w + 1;
-    for (int y = 1; y < h; ++y)
-      for (int x = xa; x < xb; ++x) I(x, y + 1).add(I(x, y));
+  if (blocks == 1) return;
+  // offset of block b = sum of the local last rows of blocks 0..b-1, computed in place: block b's
+  // last row becomes true once its offset is added, so walk the blocks in order for that row,
+  // then add the offsets to the other rows in parallel.
+  std::vector<T> offsets(std::size_t(blocks) * std::size_t(w + 1));
+  for (int b = 1; b < blocks; ++b) {
+    const T* prev_last = I.row(y_begin(b));  // true last row of block b-1 (fixed below for b-1 > 0)
+    T* off = offsets.data() + std::size_t(b) * (w + 1);
+    T* last = I.row(y_begin(b + 1));
+    for (int x = 0; x <= w; ++x) {
+      off[x] = prev_last[x];
+      last[x].add(off[x]);
+    }
+  }
+#pragma omp parallel for schedule(static, 1) num_threads(blocks)
+  for (int b = 1; b < blocks; ++b) {
+    const T* off = offsets.data() + std::size_t(b) * (w + 1);
+    for (int y = y_begin(b) + 1; y < y_begin(b + 1); ++y) {
+      T* row = I.row(y);
+      for (int x = 0; x <= w; ++x) row[x].add(off[x]);
+    }
   }
 }
 
@@ -153,6 +184,45 @@ __attribute__((target("avx2"))) bool msda_filter8(const kernels::MsdaFilter& k,
   }
   return true;
 }
+
+// Stage 2a (kernels::DogGradient::pixel) for 8 neighbouring pixels of row y, x + 7 + gr < width,
+// x >= gr and the rows y-gr..y+gr inside the image: per lane the functor's operations in its
+// order (gx += v*dg*g, gy += v*g*dg, left to right; round half to even of 16 g), so the tensors
+// are bitwise the functor's. Lanes whose support holds a hole get 0, as pixel() returns.
+__attribute__((target("avx2"))) void dog8(const kernels::DogGradient& k, int x, int y) {
+  const int gr = k.gr;
+  const __m256i zero = _mm256_setzero_si256();
+  __m256 gx = _mm256_setzero_ps(), gy = _mm256_setzero_ps();
+  __m256i hole = zero;
+  for (int j = -gr; j <= gr; ++j) {
+    const std::uint16_t* row = k.depth.row(y + j) + x;
+    const __m256 gj = _mm256_set1_ps(k.g[j + gr]), dgj = _mm256_set1_ps(k.dg[j + gr]);
+    for (int i = -gr; i <= gr; ++i) {
+      const __m256i vi =
+          _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row + i)));
+      hole = _mm256_or_si256(hole, _mm256_cmpeq_epi32(vi, zero));
+      const __m256 v = _mm256_cvtepi32_ps(vi);
+      gx = _mm256_add_ps(gx, _mm256_mul_ps(_mm256_mul_ps(v, _mm256_set1_ps(k.dg[i + gr])), gj));
+      gy = _mm256_add_ps(gy, _mm256_mul_ps(_mm256_mul_ps(v, _mm256_set1_ps(k.g[i + gr])), dgj));
+    }
+  }
+  const __m256 s16 = _mm256_set1_ps(16.f);
+  const int rnd = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  alignas(32) float rx[8], ry[8];
+  alignas(32) int h8[8];
+  _mm256_store_ps(rx, _mm256_round_ps(_mm256_mul_ps(gx, s16), rnd));
+  _mm256_store_ps(ry, _mm256_round_ps(_mm256_mul_ps(gy, s16), rnd));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(h8), hole);
+  kernels::Tensor3* out = k.tensor.row(y) + x;
+  for (int l = 0; l < 8; ++l) {
+    if (h8[l]) {
+      out[l] = kernels::Tensor3{0, 0, 0};
+      continue;
+    }
+    const long long ix = (long long)rx[l], iy = (long long)ry[l];
+    out[l] = kernels::Tensor3{ix * ix, ix * iy, iy * iy};
+  }
+}
 #endif
 }  // namespace
 
@@ -178,7 +248,29 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
                     ImageView<kernels::Tensor3> tensor, ImageView<kernels::Tensor3> ii,
                     ImageView<Vec2f> e1, int gr, const float* g, const float* dg,
                     float coherence_min) {
-  parallel_for_2d_cpu(depth.width, depth.height, kernels::DogGradient{depth, tensor, gr, g, dg});
+  const kernels::DogGradient dog{depth, tensor, gr, g, dg};
+#ifdef T3D_DEPTH_AVX2
+  if (use_avx2()) {
+    const int w = depth.width, h = depth.height;
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      int x = 0;
+      if (y >= gr && y + gr < h)
+        for (; x < w; ++x) {
+          if (x >= gr && x + 7 + gr < w) {
+            dog8(dog, x, y);
+            x += 7;
+          } else if (x >= gr) {
+            break;
+          } else {
+            dog(x, y);
+          }
+        }
+      for (; x < w; ++x) dog(x, y);
+    }
+  } else
+#endif
+    parallel_for_2d_cpu(depth.width, depth.height, dog);
   integral(depth.width, depth.height, ii, [&](int x, int y) { return tensor(x, y); });
   parallel_for_2d_cpu(depth.width, depth.height, kernels::Eigen2{ii, scale, e1, coherence_min});
 }
