@@ -15,6 +15,8 @@ BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
   if (opt.margin < 0 || opt.max_margin < opt.margin)
     throw std::invalid_argument("matting: block margin must be >= 0 and <= max_margin");
   BlockPlan plan;
+  plan.spatial_windows = opt.spatial_windows;
+  plan.knn_windows = opt.knn_windows;
   if (count < 1) return plan;
   const int W = trimaps[0].width, H = trimaps[0].height;
   for (const BlockRect& r : rects) {
@@ -41,7 +43,7 @@ BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
     b.var_offset = plan.num_vars;
     b.win_offset = int(plan.windows.size());
     const int bi = int(plan.blocks.size());
-    for (int t = 0; t < count; ++t) {
+    for (int t = 0; t < count && opt.host_windows; ++t) {
       const auto& tri = trimaps[t];
       if (opt.spatial_windows)
         for (int y = b.ey + 1; y < b.ey + b.eh - 1; ++y)

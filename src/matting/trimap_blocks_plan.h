@@ -22,6 +22,9 @@ struct PlanOptions {
                               // known FG and BG are both inside [margin, 64]
   bool spatial_windows = true;
   bool knn_windows = false;
+  // false: blocks only (plan.windows left empty), for the CUDA backend, which builds the windows
+  // on the device from the flags above.
+  bool host_windows = true;
 };
 
 // trimaps[0..count-1] are host views of each frame's trimap (same size).

@@ -18,6 +18,10 @@ struct BlockPlan {
   std::vector<kernels::matting::BlockDesc> blocks;
   std::vector<kernels::matting::WindowDesc> windows;  // grouped by block (win_offset/count)
   int num_vars = 0;
+  // Which windows the blocks hold (build_block_plan's options). The CPU backend solves with
+  // `windows`; the CUDA backend builds the same set on the device from these flags.
+  bool spatial_windows = true;
+  bool knn_windows = false;
 };
 
 // Results of the last solve (for tests and reports).

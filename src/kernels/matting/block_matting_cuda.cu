@@ -1,15 +1,17 @@
-// CUDA backend of the block solver: one upload of the frame's plan, a kernel assembling every
-// window (one thread per window, build_window of matting_impl.h), and a kernel running the
-// Jacobi-PCG of every block (one thread block per image block, block-wide double reductions,
-// window products with double atomics), which also writes the block's alpha. No per-block host
-// round trips; the solution and per-block statistics stay on the device.
+// CUDA backend of the block solver. Per frame: the windows of every block are built on the device
+// (block_windows_cuda.cu: distinct windows once, no host window list), then one thread block per
+// image block runs the Jacobi-PCG of block_cg_impl.h and writes the block's alpha. The search
+// direction p and the product A p live in shared memory when the block fits (window products are
+// shared-memory atomics then), block reductions use warp shuffles (two values fused where the CG
+// needs two), so an iteration costs a handful of barriers. No per-block host round trips; the
+// solution stays on the device. Same algorithm, window order and stopping rule as the CPU
+// backend; only the order of floating-point sums differs (tests: alpha within 1e-4).
 #include <algorithm>
 #include <vector>
 
-#include "core/cuda_check.h"
 #include "core/parallel_for_cuda.cuh"
 #include "kernels/matting/block_cg_impl.h"
-#include "kernels/matting/block_matting.h"
+#include "kernels/matting/block_matting_cuda.cuh"
 
 namespace t3d {
 
@@ -17,154 +19,154 @@ using namespace kernels::matting;
 
 namespace {
 
-template <class T>
-struct DevBuf {
-  T* ptr = nullptr;
-  std::size_t cap = 0;
-  void reserve(std::size_t n) {
-    if (n <= cap) return;
-    if (ptr) cudaFree(ptr);
-    ptr = nullptr;
-    cap = 0;
-    T3D_CUDA_CHECK(cudaMalloc(&ptr, std::max<std::size_t>(n, 1) * sizeof(T)));
-    cap = n;
-  }
-  void upload(const std::vector<T>& v) {
-    reserve(v.size());
-    if (!v.empty())
-      T3D_CUDA_CHECK(cudaMemcpy(ptr, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice));
-  }
-  ~DevBuf() {
-    if (ptr) cudaFree(ptr);
-  }
-};
-
 constexpr int kThreads = 256;
+constexpr int kSharedVars = 6144;  // p and A p in shared memory up to this many variables (96 KB)
 
-__global__ void build_windows_kernel(const WindowDesc* windows, int nw, const BlockDesc* blocks,
-                                     Frames frames, SolveParams params, int* idx, double* coef,
-                                     double* prior) {
-  const int w = blockIdx.x * blockDim.x + threadIdx.x;
-  if (w >= nw) return;
-  const WindowDesc wd = windows[w];
-  build_window(wd, blocks[wd.block], frames, params, idx + std::size_t(w) * kWin,
-               coef + std::size_t(w) * kWinCoef, prior + std::size_t(w) * 2);
-}
-
-__device__ double block_sum(double v, double* sh) {
-  sh[threadIdx.x] = v;
+// Sums v[0..N-1] over the thread block; every thread gets the totals. `red` holds 32 * N doubles.
+template <int N>
+__device__ void block_sum(double (&v)[N], double* red) {
+  const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5, nwarps = blockDim.x >> 5;
+  for (int k = 0; k < N; ++k)
+    for (int off = 16; off > 0; off >>= 1) v[k] += __shfl_down_sync(0xffffffffu, v[k], off);
+  if (lane == 0)
+    for (int k = 0; k < N; ++k) red[k * 32 + warp] = v[k];
   __syncthreads();
-  for (int s = blockDim.x / 2; s > 0; s >>= 1) {
-    if (threadIdx.x < s) sh[threadIdx.x] += sh[threadIdx.x + s];
-    __syncthreads();
+  if (warp == 0) {
+    for (int k = 0; k < N; ++k) {
+      double s = lane < nwarps ? red[k * 32 + lane] : 0.0;
+      for (int off = 16; off > 0; off >>= 1) s += __shfl_down_sync(0xffffffffu, s, off);
+      if (lane == 0) red[k * 32] = s;
+    }
   }
-  const double r = sh[0];
   __syncthreads();
-  return r;
+  for (int k = 0; k < N; ++k) v[k] = red[k * 32];
+  __syncthreads();
 }
 
 struct Vecs {
-  double *x, *d, *b, *r, *z, *p, *ap, *dinv;
+  double *x, *d, *b, *r, *z, *dinv, *p, *ap;  // num_vars each, by global variable index
 };
 
-__device__ void block_matvec(const BlockDesc& blk, int n, const int* idx, const double* coef,
-                             const double* d, const double* in, double* out) {
+struct WindowData {
+  const int* idx;
+  const int* coef_ref;
+  const double* coef;
+  const double* prior;
+};
+
+// out[v - o] += (L_w in)[v] for every window of the block (apply_window's arithmetic, with the
+// block-local arrays in or out of shared memory).
+__device__ void window_products(const BlockDesc& blk, const WindowData& wd, const double* in,
+                                double* out) {
   const int o = blk.var_offset;
-  for (int i = threadIdx.x; i < n; i += blockDim.x) out[o + i] = d[o + i] * in[o + i];
-  __syncthreads();
-  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x)
-    apply_window(idx + std::size_t(w) * kWin, coef + std::size_t(w) * kWinCoef, in,
-                 [&](int v, double val) { atomicAdd(out + v, val); });
-  __syncthreads();
+  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x) {
+    const int* id = wd.idx + std::size_t(w) * kWin;
+    const double* c = wd.coef + std::size_t(wd.coef_ref[w]) * kWinCoef;
+    int loc[kWin];
+    double xv[kWin];
+    for (int i = 0; i < kWin; ++i) {
+      loc[i] = id[i] >= 0 ? id[i] - o : -1;
+      xv[i] = loc[i] >= 0 ? in[loc[i]] : 0.0;
+    }
+    for (int i = 0; i < kWin; ++i) {
+      if (loc[i] < 0) continue;
+      double acc = 0;
+      for (int j = 0; j < kWin; ++j) acc += c[tri_index(i, j)] * xv[j];
+      atomicAdd(out + loc[i], acc);
+    }
+  }
 }
 
-__global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams params,
-                          const int* idx, const double* coef, const double* prior, Vecs v,
-                          ImageView<float> alpha,
-                          int* iters, double* residuals) {
-  __shared__ double sh[kThreads];
+__global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams params, WindowData wd,
+                          Vecs v, ImageView<float> alpha, double* stats) {
+  extern __shared__ double smem[];
+  __shared__ double red[3 * 32];
   const BlockDesc blk = blocks[blockIdx.x];
   const int n = frames.count * blk.ew * blk.eh;
   const int o = blk.var_offset;
-  for (int i = threadIdx.x; i < n; i += blockDim.x) {
-    variable_constraint(blk, frames, params, i, v.d + o + i, v.b + o + i, v.x + o + i);
-  }
+  const bool in_shared = n <= kSharedVars;
+  double* P = in_shared ? smem : v.p + o;
+  double* AP = in_shared ? smem + n : v.ap + o;
+  double *X = v.x + o, *D = v.d + o, *B = v.b + o, *R = v.r + o, *Z = v.z + o, *DI = v.dinv + o;
+  const int w0 = blk.win_offset, w1 = blk.win_offset + blk.win_count;
+  for (int i = threadIdx.x; i < n; i += blockDim.x) variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
   __syncthreads();
-  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x) {
-    const double pw = prior[std::size_t(w) * 2];
+  for (int w = w0 + threadIdx.x; w < w1; w += blockDim.x) {
+    const double pw = wd.prior[std::size_t(w) * 2];
     if (pw == 0) continue;
-    const int k = idx[std::size_t(w) * kWin];
-    atomicAdd(v.d + k, pw);
-    atomicAdd(v.b + k, prior[std::size_t(w) * 2 + 1]);
+    const int k = wd.idx[std::size_t(w) * kWin] - o;
+    atomicAdd(D + k, pw);
+    atomicAdd(B + k, wd.prior[std::size_t(w) * 2 + 1]);
   }
   __syncthreads();
-  for (int i = threadIdx.x; i < n; i += blockDim.x) v.dinv[o + i] = v.d[o + i];
+  for (int i = threadIdx.x; i < n; i += blockDim.x) DI[i] = D[i];
   __syncthreads();
-  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x)
+  for (int w = w0 + threadIdx.x; w < w1; w += blockDim.x) {
+    const double* c = wd.coef + std::size_t(wd.coef_ref[w]) * kWinCoef;
     for (int i = 0; i < kWin; ++i) {
-      const int k = idx[std::size_t(w) * kWin + i];
-      if (k >= 0) atomicAdd(v.dinv + k, coef[std::size_t(w) * kWinCoef + tri_index(i, i)]);
+      const int k = wd.idx[std::size_t(w) * kWin + i];
+      if (k >= 0) atomicAdd(DI + (k - o), c[tri_index(i, i)]);
     }
-  __syncthreads();
-  for (int i = threadIdx.x; i < n; i += blockDim.x)
-    v.dinv[o + i] = v.dinv[o + i] > 0 ? 1.0 / v.dinv[o + i] : 0.0;
-  __syncthreads();
-  block_matvec(blk, n, idx, coef, v.d, v.x, v.ap);
-  double bb = 0, rz = 0, rr = 0;
-  for (int i = threadIdx.x; i < n; i += blockDim.x) {
-    const double r = v.b[o + i] - v.ap[o + i];
-    const double z = v.dinv[o + i] * r;
-    v.r[o + i] = r;
-    v.z[o + i] = z;
-    v.p[o + i] = z;
-    bb += v.b[o + i] * v.b[o + i];
-    rz += r * z;
-    rr += r * r;
   }
+  __syncthreads();
+  for (int i = threadIdx.x; i < n; i += blockDim.x) {
+    DI[i] = DI[i] > 0 ? 1.0 / DI[i] : 0.0;
+    P[i] = X[i];
+    AP[i] = D[i] * X[i];
+  }
+  __syncthreads();
+  window_products(blk, wd, P, AP);  // A x0
+  __syncthreads();
+  double s3[3] = {0, 0, 0};  // b.b, r.z, r.r
+  for (int i = threadIdx.x; i < n; i += blockDim.x) {
+    const double r = B[i] - AP[i];
+    const double z = DI[i] * r;
+    R[i] = r;
+    Z[i] = z;
+    P[i] = z;
+    AP[i] = D[i] * z;
+    s3[0] += B[i] * B[i];
+    s3[1] += r * z;
+    s3[2] += r * r;
+  }
+  block_sum(s3, red);  // (its barriers also order the P / AP writes before the products)
   CgState st;
-  st.init(block_sum(bb, sh), block_sum(rz, sh), block_sum(rr, sh), params);
+  st.init(s3[0], s3[1], s3[2], params);
   while (st.running(params)) {
-    block_matvec(blk, n, idx, coef, v.d, v.p, v.ap);
-    double pap = 0;
-    for (int i = threadIdx.x; i < n; i += blockDim.x) pap += v.p[o + i] * v.ap[o + i];
-    const double a = st.step_length(block_sum(pap, sh));
+    window_products(blk, wd, P, AP);
+    __syncthreads();
+    double s1[1] = {0};
+    for (int i = threadIdx.x; i < n; i += blockDim.x) s1[0] += P[i] * AP[i];
+    block_sum(s1, red);
+    const double a = st.step_length(s1[0]);
     if (a == 0) break;
-    rz = 0;
-    rr = 0;
+    double s2[2] = {0, 0};  // r.z, r.r
     for (int i = threadIdx.x; i < n; i += blockDim.x) {
-      v.x[o + i] += a * v.p[o + i];
-      const double r = v.r[o + i] - a * v.ap[o + i];
-      const double z = v.dinv[o + i] * r;
-      v.r[o + i] = r;
-      v.z[o + i] = z;
-      rz += r * z;
-      rr += r * r;
+      X[i] += a * P[i];
+      const double r = R[i] - a * AP[i];
+      const double z = DI[i] * r;
+      R[i] = r;
+      Z[i] = z;
+      s2[0] += r * z;
+      s2[1] += r * r;
     }
-    const double beta = st.next(block_sum(rz, sh), block_sum(rr, sh));
-    for (int i = threadIdx.x; i < n; i += blockDim.x) v.p[o + i] = v.z[o + i] + beta * v.p[o + i];
+    block_sum(s2, red);
+    const double beta = st.next(s2[0], s2[1]);
+    for (int i = threadIdx.x; i < n; i += blockDim.x) {
+      const double p = Z[i] + beta * P[i];
+      P[i] = p;
+      AP[i] = D[i] * p;
+    }
     __syncthreads();
   }
-  for (int k = threadIdx.x; k < blk.rw * blk.rh; k += blockDim.x)
-    write_block_pixel(blk, frames, v.x, alpha, k);
+  for (int k = threadIdx.x; k < blk.rw * blk.rh; k += blockDim.x) write_block_pixel(blk, frames, v.x, alpha, k);
   if (threadIdx.x == 0) {
-    iters[blockIdx.x] = st.iter;
-    residuals[blockIdx.x] = st.relative_residual();
+    stats[2 * blockIdx.x] = st.iter;
+    stats[2 * blockIdx.x + 1] = st.relative_residual();
   }
 }
 
 }  // namespace
-
-struct BlockMattingSolver::CudaWorkspace {
-  DevBuf<BlockDesc> blocks;
-  DevBuf<WindowDesc> windows;
-  DevBuf<int> idx;
-  DevBuf<double> coef;
-  DevBuf<double> prior;
-  DevBuf<double> vecs;
-  DevBuf<int> iters;
-  DevBuf<double> residuals;
-  int num_vars = 0;
-};
 
 namespace cuda {
 
@@ -186,36 +188,30 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
                   ImageView<float> alpha, BlockMattingSolver::CudaWorkspace& ws,
                   BlockSolveStats& stats) {
   const int nb = int(plan.blocks.size());
-  const int nw = int(plan.windows.size());
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
   if (nb == 0) return;
-  ws.blocks.upload(plan.blocks);
-  ws.windows.upload(plan.windows);
-  ws.idx.reserve(std::size_t(nw) * kWin);
-  ws.coef.reserve(std::size_t(nw) * kWinCoef);
-  ws.prior.reserve(std::size_t(nw) * 2);
+  build_block_windows(plan, frames, params, ws);
+  int max_n = 0;
+  for (const BlockDesc& b : plan.blocks) max_n = std::max(max_n, frames.count * b.ew * b.eh);
   ws.vecs.reserve(nv * 8);
-  ws.iters.reserve(nb);
-  ws.residuals.reserve(nb);
-  if (nw > 0) {
-    build_windows_kernel<<<(nw + 127) / 128, 128>>>(ws.windows.ptr, nw, ws.blocks.ptr, frames,
-                                                    params, ws.idx.ptr, ws.coef.ptr, ws.prior.ptr);
-    T3D_CUDA_CHECK(cudaGetLastError());
-  }
+  ws.residuals.reserve(std::size_t(nb) * 2);
   double* base = ws.vecs.ptr;
   const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv,
                base + 4 * nv, base + 5 * nv, base + 6 * nv, base + 7 * nv};
-  cg_kernel<<<nb, kThreads>>>(ws.blocks.ptr, frames, params, ws.idx.ptr, ws.coef.ptr,
-                              ws.prior.ptr, v, alpha,
-                              ws.iters.ptr, ws.residuals.ptr);
+  const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr};
+  const int smem = int(2 * std::min(max_n, kSharedVars) * sizeof(double));
+  T3D_CUDA_CHECK(cudaFuncSetAttribute(cg_kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
+  cg_kernel<<<nb, kThreads, smem>>>(ws.blocks.ptr, frames, params, wd, v, alpha, ws.residuals.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
-  std::vector<int> it(nb);
-  std::vector<double> res(nb);
-  T3D_CUDA_CHECK(cudaMemcpy(it.data(), ws.iters.ptr, nb * sizeof(int), cudaMemcpyDeviceToHost));
-  T3D_CUDA_CHECK(cudaMemcpy(res.data(), ws.residuals.ptr, nb * sizeof(double), cudaMemcpyDeviceToHost));
-  stats.max_iterations = *std::max_element(it.begin(), it.end());
-  stats.max_rel_residual = *std::max_element(res.begin(), res.end());
+  std::vector<double> st(std::size_t(nb) * 2);
+  T3D_CUDA_CHECK(cudaMemcpy(st.data(), ws.residuals.ptr, st.size() * sizeof(double), cudaMemcpyDeviceToHost));
+  stats.max_iterations = 0;
+  stats.max_rel_residual = 0;
+  for (int b = 0; b < nb; ++b) {
+    stats.max_iterations = std::max(stats.max_iterations, int(st[2 * b]));
+    stats.max_rel_residual = std::max(stats.max_rel_residual, st[2 * b + 1]);
+  }
 }
 
 }  // namespace cuda

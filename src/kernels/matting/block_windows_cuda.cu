@@ -1,0 +1,198 @@
+// The windows of every block of a frame, built on the device (no host window list, no upload):
+//  1. pixel_windows_kernel, one thread per (frame, pixel): where the pixel is unknown, its KNN
+//     neighbours searched over the whole image and the coefficients (and temporal prior) of its
+//     KNN window; where its 3x3 window touches an unknown, that window's coefficients. These are
+//     the windows of every block whose rectangle does not cut them, so each is built once although
+//     the blocks' extended rectangles overlap (a pixel lies in ~3 of them), and the pool of
+//     distinct coefficients stays small enough for the L2 cache during the CG.
+//  2. enumerate_windows_kernel, one thread block per image block: the block's windows in
+//     build_block_plan's order (per frame: 3x3 windows in scan order, then KNN windows), by an
+//     ordered compaction; each slot gets its variable indices and a reference into the pool. A
+//     KNN window whose search rectangle the block cuts is searched and built in the block (its
+//     own pool entry), exactly as build_window does on the CPU.
+#include "kernels/matting/block_matting_cuda.cuh"
+
+namespace t3d {
+
+using namespace kernels::matting;
+
+namespace {
+
+constexpr int kEnumThreads = 256;
+
+__device__ bool touches_unknown(ImageView<const std::uint8_t> tri, int x, int y) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (is_unknown(tri(x + dx, y + dy))) return true;
+  return false;
+}
+
+// The whole image as one block: build_window with it gives the image-wide (uncut) windows.
+__device__ BlockDesc image_block(int w, int h) {
+  BlockDesc b{};
+  b.rw = b.ew = w;
+  b.rh = b.eh = h;
+  return b;
+}
+
+__global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool knn,
+                                     KnnHits* hits, double* coef, double* pix_prior) {
+  const int W = f.color[0].width, H = f.color[0].height;
+  const long long plane = (long long)W * H, total = plane * f.count;
+  const BlockDesc img = image_block(W, H);
+  int idx[kWin];
+  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < total;
+       i += (long long)gridDim.x * blockDim.x) {
+    const int t = int(i / plane);
+    const int r = int(i - t * plane), y = r / W, x = r - y * W;
+    if (knn && is_unknown(f.trimap[t](x, y))) {
+      int x0, x1, y0, y1;
+      knn_rect(p, nullptr, W, H, x, y, x0, x1, y0, y1);
+      knn_search(f, p, t, x, y, x0, x1, y0, y1, hits[i]);
+      build_window(WindowDesc{0, t, x, y, kKnn}, img, f, p, idx,
+                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &hits[i]);
+    }
+    if (spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
+      build_window(WindowDesc{0, t, x, y, kSpatial}, img, f, p, idx, coef + std::size_t(i) * kWinCoef);
+  }
+}
+
+struct SlotOut {
+  int* idx;
+  int* coef_ref;
+  double* prior;
+  double* coef;  // the pool
+  long long knn_base, private_base;  // pool entries of the KNN table and of the per-slot entries
+};
+
+__device__ void write_spatial(const BlockDesc& b, int t, int x, int y, int slot, long long key,
+                              const SlotOut& o) {
+  int k = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) o.idx[std::size_t(slot) * kWin + k++] = var_index(b, t, x + dx, y + dy);
+  o.coef_ref[slot] = int(key);
+  o.prior[std::size_t(slot) * 2] = o.prior[std::size_t(slot) * 2 + 1] = 0.0;
+}
+
+__device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const SolveParams& p, int t,
+                          int x, int y, int slot, long long key, const KnnHits* hits,
+                          const double* pix_prior, const SlotOut& o) {
+  const int W = f.color[0].width, H = f.color[0].height;
+  int x0, x1, y0, y1, ix0, ix1, iy0, iy1;
+  knn_rect(p, &b, W, H, x, y, x0, x1, y0, y1);
+  knn_rect(p, nullptr, W, H, x, y, ix0, ix1, iy0, iy1);
+  int* idx = o.idx + std::size_t(slot) * kWin;
+  double* prior = o.prior + std::size_t(slot) * 2;
+  if (x0 == ix0 && x1 == ix1 && y0 == iy0 && y1 == iy1) {
+    const KnnHits& h = hits[key];
+    idx[0] = var_index(b, t, x, y);
+    for (int i = 0; i < kWin - 1; ++i) idx[1 + i] = i < h.count ? var_index(b, h.t[i], h.x[i], h.y[i]) : -1;
+    o.coef_ref[slot] = int(o.knn_base + key);
+    prior[0] = pix_prior[std::size_t(key) * 2];
+    prior[1] = pix_prior[std::size_t(key) * 2 + 1];
+    return;
+  }
+  const long long entry = o.private_base + slot;
+  build_window(WindowDesc{bi, t, x, y, kKnn}, b, f, p, idx, o.coef + std::size_t(entry) * kWinCoef, prior);
+  o.coef_ref[slot] = int(entry);
+}
+
+__global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParams p, bool spatial,
+                                         bool knn, const KnnHits* hits, const double* pix_prior,
+                                         SlotOut o, int* win_count) {
+  __shared__ int warp_base[kEnumThreads / 32];
+  __shared__ int chunk_total;
+  const BlockDesc b = blocks[blockIdx.x];
+  const int W = f.color[0].width;
+  const long long plane = (long long)W * f.color[0].height;
+  const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5, nwarps = blockDim.x >> 5;
+  int count = 0;
+  for (int t = 0; t < f.count; ++t)
+    for (int kind = kSpatial; kind <= kKnn; ++kind) {
+      if ((kind == kSpatial && !spatial) || (kind == kKnn && !knn)) continue;
+      const int inset = kind == kSpatial ? 1 : 0;
+      const int cw = b.ew - 2 * inset, ch = b.eh - 2 * inset;
+      if (cw <= 0 || ch <= 0) continue;
+      const int ncand = cw * ch;
+      for (int c0 = 0; c0 < ncand; c0 += blockDim.x) {
+        const int c = c0 + threadIdx.x;
+        int x = 0, y = 0;
+        bool take = false;
+        if (c < ncand) {
+          x = b.ex + inset + c % cw;
+          y = b.ey + inset + c / cw;
+          take = kind == kSpatial ? touches_unknown(f.trimap[t], x, y) : is_unknown(f.trimap[t](x, y));
+        }
+        const unsigned m = __ballot_sync(0xffffffffu, take);
+        if (lane == 0) warp_base[warp] = __popc(m);
+        __syncthreads();
+        if (threadIdx.x == 0) {
+          int s = 0;
+          for (int w = 0; w < nwarps; ++w) {
+            const int v = warp_base[w];
+            warp_base[w] = s;
+            s += v;
+          }
+          chunk_total = s;
+        }
+        __syncthreads();
+        if (take) {
+          const int slot = b.win_offset + count + warp_base[warp] + __popc(m & ((1u << lane) - 1u));
+          const long long key = t * plane + (long long)y * W + x;
+          if (kind == kSpatial) write_spatial(b, t, x, y, slot, key, o);
+          else write_knn(b, int(blockIdx.x), f, p, t, x, y, slot, key, hits, pix_prior, o);
+        }
+        count += chunk_total;
+        __syncthreads();
+      }
+    }
+  if (threadIdx.x == 0) {
+    win_count[blockIdx.x] = count;
+    blocks[blockIdx.x].win_count = count;
+  }
+}
+
+}  // namespace
+
+namespace cuda {
+
+std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
+                                BlockMattingSolver::CudaWorkspace& ws) {
+  const int nb = int(plan.blocks.size());
+  std::vector<BlockDesc> blocks = plan.blocks;
+  std::size_t cap = 0;
+  for (BlockDesc& b : blocks) {
+    b.win_offset = int(cap);
+    b.win_count = 0;
+    const std::size_t per_frame =
+        (plan.spatial_windows ? std::size_t(std::max(0, b.ew - 2)) * std::max(0, b.eh - 2) : 0) +
+        (plan.knn_windows ? std::size_t(b.ew) * b.eh : 0);
+    cap += per_frame * frames.count;
+  }
+  ws.blocks.upload(blocks);
+  ws.win_count.reserve(nb);
+  const std::size_t plane = std::size_t(frames.color[0].width) * frames.color[0].height;
+  const std::size_t total = plane * frames.count;
+  ws.hits.reserve(plan.knn_windows ? total : 1);
+  ws.pix_prior.reserve(total * 2);
+  ws.coef.reserve((2 * total + cap) * kWinCoef);
+  ws.idx.reserve(cap * kWin);
+  ws.coef_ref.reserve(cap);
+  ws.prior.reserve(cap * 2);
+  if (cap == 0) return 0;
+  const int threads = 128;
+  const int grid = int(std::min<std::size_t>((total + threads - 1) / threads, 132 * 32));
+  pixel_windows_kernel<<<grid, threads>>>(frames, params, plan.spatial_windows, plan.knn_windows,
+                                          ws.hits.ptr, ws.coef.ptr, ws.pix_prior.ptr);
+  T3D_CUDA_CHECK(cudaGetLastError());
+  const SlotOut o{ws.idx.ptr, ws.coef_ref.ptr, ws.prior.ptr, ws.coef.ptr, (long long)total,
+                  (long long)(2 * total)};
+  enumerate_windows_kernel<<<nb, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
+                                                 plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
+                                                 ws.win_count.ptr);
+  T3D_CUDA_CHECK(cudaGetLastError());
+  return cap;
+}
+
+}  // namespace cuda
+}  // namespace t3d
