@@ -93,31 +93,104 @@ void for_rows_dynamic(int width, int height, const F& f) {
 }
 
 #ifdef T3D_DEPTH_AVX2
+static_assert(kernels::kDirBins == 64, "direction_bin8 unrolls the binary search for 64 bins");
+
+// The bin boundaries rearranged per level of kernels::direction_bin's binary search: at level
+// l = 1..6 the lanes' lo is a multiple of 2^(7-l) and mid = lo + 2^(6-l), so mid is entry
+// lo >> (7-l) of level l's table of 2^(l-1) boundaries. Built per call (cheap).
+struct BinLevels {
+  alignas(32) float c[6][32], s[6][32];
+  explicit BinLevels(const kernels::MsdaFilterParams& P) {
+    for (int l = 1; l <= 6; ++l)
+      for (int j = 0; j < (1 << (l - 1)); ++j) {
+        const int mid = j * (1 << (7 - l)) + (1 << (6 - l));
+        c[l - 1][j] = P.bin_cos[mid];
+        s[l - 1][j] = P.bin_sin[mid];
+      }
+  }
+};
+
+// 32-entry table lookup by idx (0..31; entries beyond the level's size unused) with permutes.
+__attribute__((target("avx2"))) inline __m256 lookup32(const float* t, __m256i idx, int n) {
+  __m256 r = _mm256_permutevar8x32_ps(_mm256_load_ps(t), idx);
+  for (int base = 8; base < n; base += 8) {
+    const __m256 v = _mm256_permutevar8x32_ps(_mm256_load_ps(t + base), idx);
+    const __m256i in = _mm256_cmpgt_epi32(idx, _mm256_set1_epi32(base - 1));
+    r = _mm256_blendv_ps(r, v, _mm256_castsi256_ps(in));
+  }
+  return r;
+}
+
+// kernels::direction_bin for 8 vectors at once, the same comparisons on the same products (the
+// search always takes exactly 6 halvings for 64 bins), so the same bins.
+__attribute__((target("avx2"))) __m256i direction_bin8(__m256 ex, __m256 ey, const BinLevels& L) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 flip = _mm256_or_ps(
+      _mm256_cmp_ps(ey, zero, _CMP_LT_OQ),
+      _mm256_and_ps(_mm256_cmp_ps(ey, zero, _CMP_EQ_OQ), _mm256_cmp_ps(ex, zero, _CMP_LT_OQ)));
+  const __m256 sign = _mm256_and_ps(flip, _mm256_set1_ps(-0.f));
+  ex = _mm256_xor_ps(ex, sign);
+  ey = _mm256_xor_ps(ey, sign);
+  __m256i lo = _mm256_setzero_si256();
+  for (int l = 1; l <= 6; ++l) {
+    const __m256i j = _mm256_srli_epi32(lo, 7 - l);
+    const int n = 1 << (l - 1);
+    const __m256 bc = lookup32(L.c[l - 1], j, n), bs = lookup32(L.s[l - 1], j, n);
+    const __m256 d = _mm256_sub_ps(_mm256_mul_ps(bc, ey), _mm256_mul_ps(bs, ex));
+    const __m256i up = _mm256_castps_si256(_mm256_cmp_ps(d, zero, _CMP_GE_OQ));
+    lo = _mm256_add_epi32(lo, _mm256_and_si256(up, _mm256_set1_epi32(1 << (6 - l))));
+  }
+  return lo;
+}
+
 // Stage 3 for 8 neighbouring pixels of one row at once, one pixel per AVX2 lane: the lanes run
 // exactly the float operations of kernels::MsdaFilter::pixel's interior branch, in the same tap
 // order (mul and add separately, no FMA, the same table entries), so every lane's result is
-// bitwise the scalar (and CUDA) result; test MsdaVectorPaths.EqualScalar checks it. Used only
-// where all 8 pixels take the same window side and every window lies inside the image; other
-// pixels run the scalar functor. Why it pays: the 8 pixels read the same tap offsets, so a tap is
-// one contiguous 8-pixel load instead of 8 scattered ones.
-__attribute__((target("avx2"))) bool msda_filter8(const kernels::MsdaFilter& k,
-                                                  const std::uint16_t* pad, std::ptrdiff_t pstride,
-                                                  int x, int y) {
+// bitwise the scalar (and CUDA) result; test MsdaVectorPaths.EqualScalarFunctors checks it.
+// Taps outside the image read the zero padding `pad`, which drops them as pixel() does. One call
+// handles the lanes of `todo` (bit l = pixel x + l) that take the window side of the first of
+// them, and the holes left open (output 0); returns the lanes it wrote. The caller repeats for
+// the rest (a row of a few sides costs a few passes). Why it pays: the lanes read the same tap
+// offsets, so a tap is one contiguous 8-pixel load instead of 8 scattered ones.
+__attribute__((target("avx2"))) unsigned msda_filter8(const kernels::MsdaFilter& k,
+                                                      const std::uint16_t* pad,
+                                                      std::ptrdiff_t pstride,
+                                                      const BinLevels& levels, int x, int y,
+                                                      unsigned todo) {
   const kernels::MsdaFilterParams& P = k.P;
   const std::uint8_t* srow = k.scale.row(y);
   const std::uint8_t* lrow = k.label.row(y);
   int side = 0;
-  for (int l = 0; l < 8 && side == 0; ++l) side = lrow[x + l] != 0 ? srow[x + l] : 0;
-  if (side == 0) return false;
+  for (int l = 0; l < 8 && side == 0; ++l)
+    if (todo >> l & 1u) side = lrow[x + l] != 0 ? srow[x + l] : 0;
+  std::uint16_t* o = k.out.row(y) + x;
+  if (side == 0) {  // only open holes left
+    for (int l = 0; l < 8; ++l)
+      if (todo >> l & 1u) o[l] = 0;
+    return todo;
+  }
+  unsigned done = 0;
   const int eff = side > P.min_window ? side : P.min_window;
   alignas(32) float c[8], inv_sigma[8], gx[8], gy[8];
   alignas(32) int feb[8], skip[8], live[8];
   const int nt = P.tap_count[eff];
+  alignas(32) int bin[8];
+  if (P.direction != kernels::kDirOff) {
+    alignas(32) float ex[8], ey[8];
+    for (int l = 0; l < 8; ++l) {
+      const Vec2f e = k.e1(x + l, y);
+      ex[l] = e.x;
+      ey[l] = e.y;
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(bin),
+                       direction_bin8(_mm256_load_ps(ex), _mm256_load_ps(ey), levels));
+  }
   bool same_fe = true;
   for (int l = 0; l < 8; ++l) {
     const int s = srow[x + l], lab = lrow[x + l];
     live[l] = lab != 0 && s != 0 ? -1 : 0;  // dead lanes (holes left open) give 0, as pixel()
-    if (live[l] && s != side) return false;
+    if ((todo >> l & 1u) && (!live[l] || s == side)) done |= 1u << l;
+    if (s != side) live[l] = 0;  // another pass (or not ours): computed as a dead lane
     const float cl = k.center(x + l, y);
     float sigma = P.sigma_d;
     if (P.inv_ref2 > 0.f) sigma = P.sigma_d * (cl * cl * P.inv_ref2);
@@ -126,8 +199,7 @@ __attribute__((target("avx2"))) bool msda_filter8(const kernels::MsdaFilter& k,
     const Vec2f e = k.e1(x + l, y), g = k.grad(x + l, y);
     feb[l] = P.fe_ones;
     if (P.direction != kernels::kDirOff && (e.x != 0.f || e.y != 0.f))
-      feb[l] = kernels::kDirBins * P.tap_begin[eff] +
-               kernels::direction_bin(e, P.bin_cos, P.bin_sin) * nt;
+      feb[l] = kernels::kDirBins * P.tap_begin[eff] + bin[l] * nt;
     if (!live[l]) feb[l] = P.fe_ones;
     same_fe = same_fe && feb[l] == feb[0];
     gx[l] = P.slope ? g.x : 0.f;
@@ -176,13 +248,13 @@ __attribute__((target("avx2"))) bool msda_filter8(const kernels::MsdaFilter& k,
   alignas(32) float s8[8], w8[8];
   _mm256_store_ps(s8, sum);
   _mm256_store_ps(w8, wsum);
-  std::uint16_t* o = k.out.row(y) + x;
   for (int l = 0; l < 8; ++l) {
+    if (!(done >> l & 1u)) continue;
     if (!live[l]) o[l] = 0;
     else if (!(w8[l] > 0.f)) o[l] = lrow[x + l] == 1 ? kernels::to_u16(c[l]) : std::uint16_t(0);
     else o[l] = kernels::to_u16(s8[l] / w8[l]);
   }
-  return true;
+  return done;
 }
 
 // Stage 2a (kernels::DogGradient::pixel) for 8 neighbouring pixels of row y, x + 7 + gr < width,
@@ -291,16 +363,19 @@ void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint
     const std::uint16_t* pad = buf.data() + R * ps + R;
     for (int y = 0; y < h; ++y)
       std::copy(depth.row(y), depth.row(y) + w, buf.data() + (y + R) * ps + R);
+    const BinLevels levels(params);
 #pragma omp parallel for schedule(dynamic, 8)
-    for (int y = 0; y < depth.height; ++y)
-      for (int x = 0; x < depth.width;) {
-        if (x + 8 <= depth.width && msda_filter8(k, pad, ps, x, y)) {
-          x += 8;
-        } else {
-          k(x, y);
-          ++x;
+    for (int y = 0; y < depth.height; ++y) {
+      int x = 0;
+      if (w >= 8)
+        for (; x < w; x += 8) {
+          // the last group overlaps the previous one: lanes already written are not in todo
+          const int x0 = x + 8 <= w ? x : w - 8;
+          unsigned todo = 0xffu & ~((1u << (x - x0)) - 1u);
+          while (todo) todo &= ~msda_filter8(k, pad, ps, levels, x0, y, todo);
         }
-      }
+      for (; x < w; ++x) k(x, y);  // images narrower than 8
+    }
     return;
   }
 #endif
