@@ -30,3 +30,6 @@ target_link_libraries(tele3d_bench PRIVATE tele3d_depth)
 add_executable(tele3d_host_bench bench_depth_host.cpp)
 target_include_directories(tele3d_host_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tele3d_host_bench PRIVATE tele3d_depth ${OpenCV_LIBS} benchmark::benchmark benchmark::benchmark_main)
+# The GPU soak (src/matting/soak.h): light layers only, runs on the bare GPU machine.
+add_executable(tele3d_soak soak_main.cpp)
+target_link_libraries(tele3d_soak PRIVATE tele3d_matting tele3d_datasets CLI11::CLI11)

@@ -1,0 +1,139 @@
+// tele3d_soak: the online foreground pipeline (stages 1-3 and temporal matting) over a long video
+// in one process, on the CPU or CUDA, built from the dependency-light layers only so that it runs
+// on a bare GPU machine (`tele3d bench soak` needs the I/O and evaluation layers). The loop video
+// is generated in memory (a synthetic preset) and replayed back and forth (src/matting/soak.h);
+// each frame is uploaded, runs stages 1-3 and temporal matting (previous, current, next frame),
+// and its alpha is downloaded. Writes the soak JSON of src/matting/soak.h.
+//   tele3d_soak [--scene actor-1] [--loop-frames 120] [--frames 100000] [--backend cuda]
+//               [--every N] [--warmup 0.1] [--width 640 --height 480] --json FILE
+#include <CLI/CLI.hpp>
+
+#include <deque>
+#include <fstream>
+#include <iostream>
+
+#include "core/device.h"
+#include "core/errors.h"
+#include "datasets/generator.h"
+#include "matting/foreground_pipeline.h"
+#include "matting/soak.h"
+#include "matting/temporal_matting.h"
+
+namespace {
+using namespace t3d;
+
+struct Args {
+  std::string scene = "actor-1", json, backend = "cuda";
+  int loop_frames = 120, frames = 100000, every = 0, width = 640, height = 480;
+  double warmup = 0.1;
+};
+
+// Stages 1-3 result plus the frame's colour, both on the device, waiting for matting.
+struct Pending {
+  matting::ForegroundResult fg;
+  Image<Rgb8> color;
+};
+
+int run(const Args& a) {
+  const Device device = device_from_string(a.backend);
+  require_device(device);
+  if (a.frames < 1 || a.loop_frames < 2) throw UsageError("--frames >= 1 and --loop-frames >= 2");
+  synth::GenOptions go;
+  go.frames = a.loop_frames;
+  go.width = a.width;
+  go.height = a.height;
+  auto gen = synth::make_generator(a.scene, go);
+  const SequenceInfo info = gen->info();
+  std::vector<Frame> video(info.frames);
+  synth::RenderOptions ro;
+  ro.ground_truth = false;
+  for (int i = 0; i < info.frames; ++i) {
+    synth::SynthFrame sf;
+    gen->render(i, sf, ro);
+    video[i] = std::move(sf.frame);
+  }
+  std::cerr << "tele3d_soak: " << info.frames << " loop frames of " << a.scene << " generated\n";
+  matting::ForegroundOptions fo;
+  fo.device = device;
+  matting::ForegroundPipeline pipeline(info, fo);
+  TemporalMatting tm;
+  const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
+  SoakRecorder rec(every);
+  std::deque<Pending> q;  // frames t-1, t, t+1 once full
+  int matted = 0;
+  auto matte = [&](const Pending* prev, const Pending& cur, const Pending* next) {
+    const MatteFrame p = prev ? MatteFrame{&prev->color, &prev->fg.trimap} : MatteFrame{};
+    const MatteFrame n = next ? MatteFrame{&next->color, &next->fg.trimap} : MatteFrame{};
+    const Image<float> alpha = tm.process(p, {&cur.color, &cur.fg.trimap}, n, device);
+    const Image<float> host = alpha.to(Device::CPU);  // the output leaves the device
+    ++matted;
+  };
+  auto add = [&](matting::ForegroundResult&& r, const Frame& src) {
+    q.push_back({std::move(r), src.color.to(device)});
+    if (q.size() == 2 && matted == 0) matte(nullptr, q[0], &q[1]);
+    if (q.size() == 3) {
+      matte(&q[0], q[1], &q[2]);
+      q.pop_front();
+    }
+  };
+  const double dt = info.fps > 0 ? 1.0 / info.fps : 1.0 / 30.0;
+  for (int i = 0; i < a.frames; ++i) {
+    Frame f;
+    const Frame& src = video[replay_source(i, info.frames)];
+    f.color = src.color.clone();
+    f.depth = src.depth.clone();
+    f.depth_scale = src.depth_scale;
+    f.index = i;
+    f.timestamp = i * dt;
+    if (auto r = pipeline.push(f)) add(std::move(*r), video[replay_source(i - 1, info.frames)]);
+    const bool last = i + 1 == a.frames;
+    if (last) {
+      if (auto r = pipeline.flush()) add(std::move(*r), src);
+      if (q.size() == 2) matte(&q[0], q[1], nullptr);
+      else if (q.size() == 1) matte(nullptr, q[0], nullptr);
+    }
+    rec.frame_done(i, last);
+    if ((i + 1) % (every * 20) == 0) std::cerr << "  " << i + 1 << " frames\n";
+  }
+  const SoakSummary s = rec.summarize(a.warmup, pipeline.background_frames());
+  nlohmann::json j = soak_json(s, rec.windows(), a.frames, matted);
+  j["task"] = "bench_soak";
+  j["tool"] = "tele3d_soak";
+  j["sequence"] = a.scene + " (generated, " + std::to_string(info.frames) + " frames)";
+  j["width"] = info.width;
+  j["height"] = info.height;
+  j["loop_frames"] = info.frames;
+  j["method"] = "temporal";
+  j["backend"] = to_string(device);
+  j["every"] = every;
+  if (!a.json.empty()) std::ofstream(a.json) << j.dump(2) << '\n';
+  std::cout << "tele3d_soak: " << a.frames << " frames, " << s.ms_per_frame_mean
+            << " ms/frame after warm-up, RSS " << s.rss_warm << " -> " << s.rss_end << " MiB ("
+            << s.rss_growth * 100 << " %), drift " << s.drift * 100 << " %\n";
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tele3d_soak: online pipeline over a long generated video"};
+  Args a;
+  app.add_option("--scene", a.scene, "synthetic preset of the loop video (default actor-1)");
+  app.add_option("--loop-frames", a.loop_frames, "frames of the loop video (default 120)");
+  app.add_option("--frames", a.frames, "frames to run (default 100000)");
+  app.add_option("--backend", a.backend, "cpu | cuda (default cuda)");
+  app.add_option("--every", a.every, "frames per window (default one replay period)");
+  app.add_option("--warmup", a.warmup, "fraction of frames excluded as warm-up (default 0.1)");
+  app.add_option("--width", a.width, "frame width (default 640)");
+  app.add_option("--height", a.height, "frame height (default 480)");
+  app.add_option("--json", a.json, "result file");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(a);
+  } catch (const UsageError& e) {
+    std::cerr << "tele3d_soak: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tele3d_soak: " << e.what() << '\n';
+    return 1;
+  }
+}
