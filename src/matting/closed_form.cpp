@@ -122,6 +122,7 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   po.max_margin = o.max_margin;
   po.spatial_windows = true;
   po.knn_windows = false;
+  po.host_windows = device == Device::CPU;  // CUDA builds the windows on the device
   const BlockPlan plan = build_block_plan(rects, &tv, 1, po);
   const Image<Rgb8> img_d = img.device() == device ? Image<Rgb8>() : img.to(device);
   const Image<std::uint8_t> tri_d = trimap.device() == device ? Image<std::uint8_t>() : trimap.to(device);
@@ -139,9 +140,8 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   sp.tol = o.tol;
   fill_mk_table(sp, std::sqrt(2.0));
   // Known pixels (and pixels of no block) from the trimap, then every block's unknowns.
-  Image<float> init(img.width(), img.height(), Device::CPU);
-  for (std::size_t i = 0; i < init.size(); ++i) init.data()[i] = tri_host.data()[i] == 255 ? 1.f : 0.f;
-  Image<float> alpha = init.to(device);
+  Image<float> alpha(img.width(), img.height(), device);
+  trimap_alpha(ti.cview(), alpha.view(), device);
   BlockMattingSolver solver;
   solver.solve(plan, f, sp, alpha.view(), device);
   synchronize(device);

@@ -65,7 +65,6 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
     if (fr[t].trimap->device() != Device::CPU) tri_host[t] = fr[t].trimap->to(Device::CPU);
     tv[t] = fr[t].trimap->device() == Device::CPU ? fr[t].trimap->view() : tri_host[t].cview();
   }
-  const ImageView<const std::uint8_t> own_cur = tv[1];
   // band_union: the neighbours' unknowns added to the current frame's (or every frame's) trimap.
   Image<std::uint8_t> tri_union[3];
   if (opt_.band_union != kBandUnionOff && (prev_in.trimap || next_in.trimap)) {
@@ -87,6 +86,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   po.max_margin = opt_.max_margin;
   po.spatial_windows = opt_.spatial_windows;
   po.knn_windows = true;
+  po.host_windows = device == Device::CPU;  // CUDA builds the windows on the device
   plan_ = build_block_plan(rects, tv, 3, po);
 
   Image<Rgb8> col_d[3];
@@ -105,6 +105,8 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
       f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
     }
   }
+  Image<std::uint8_t> tri_own_d;
+  if (cur.trimap->device() != device) tri_own_d = cur.trimap->to(device);
   Image<Rgb8> feat[3];
   if (opt_.feature_blur)
     for (int t = 0; t < 3; ++t) {
@@ -129,9 +131,9 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   sp.max_iter = opt_.max_iter;
   sp.tol = opt_.tol;
   fill_mk_table(sp, opt_.sigma);
-  Image<float> init(W, H, Device::CPU);
-  for (std::size_t i = 0; i < init.size(); ++i) init.data()[i] = own_cur.data[i] == 255 ? 1.f : 0.f;
-  Image<float> alpha = init.to(device);
+  // Known pixels (and pixels of no block) from the current frame's own trimap.
+  Image<float> alpha(W, H, device);
+  trimap_alpha(cur.trimap->device() == device ? cur.trimap->cview() : tri_own_d.cview(), alpha.view(), device);
   solver_->solve(plan_, f, sp, alpha.view(), device);
   synchronize(device);
   if (opt_.previous_alpha_weight > 0 || opt_.warm_start) last_alpha_ = alpha.clone();

@@ -55,6 +55,14 @@ T3D_HD inline void write_block_pixel(const BlockDesc& b, const Frames& f, const 
   alpha(xx, yy) = a;
 }
 
+// Alpha of the known pixels from the trimap (255 -> 1, else 0): the start image the solver writes
+// the blocks into (pixels of no block keep it).
+struct TrimapAlpha {
+  ImageView<const std::uint8_t> trimap;
+  ImageView<float> alpha;
+  T3D_HD void operator()(int x, int y) const { alpha(x, y) = trimap(x, y) == 255 ? 1.0f : 0.0f; }
+};
+
 inline void write_block_alpha(const BlockDesc& b, const Frames& f, const double* x,
                               ImageView<float> alpha) {
   for (int k = 0; k < b.rw * b.rh; ++k) write_block_pixel(b, f, x, alpha, k);

@@ -20,6 +20,12 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device) 
   T3D_DISPATCH(device, feature_blur, in, out);
 }
 
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device) {
+  if (trimap.width != alpha.width || trimap.height != alpha.height)
+    throw std::invalid_argument("trimap_alpha: trimap and alpha sizes differ");
+  T3D_DISPATCH(device, trimap_alpha, trimap, alpha);
+}
+
 void fill_mk_table(kernels::matting::SolveParams& params, double sigma) {
   if (!(sigma > 0)) throw std::invalid_argument("matting: kernel sigma must be positive");
   for (int d2 = 0; d2 < kernels::matting::kMkTable; ++d2)

@@ -58,17 +58,22 @@ class BlockMattingSolver {
 // out = FeatureBlur(in) (matting_impl.h) on `device`; same size.
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device);
 
+// alpha = 1 where trimap is 255, else 0, on `device` (same size).
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device);
+
 // Fills params.mk with exp(-d2 / (2 sigma^2)) for d2 = 0..kMkTable-1.
 void fill_mk_table(kernels::matting::SolveParams& params, double sigma);
 
 namespace cpu {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,
                   std::vector<double>& x, BlockSolveStats& stats);
 }
 namespace cuda {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,
                   BlockMattingSolver::CudaWorkspace& ws, BlockSolveStats& stats);

@@ -19,6 +19,10 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
   parallel_for_2d_cpu(out.width, out.height, FeatureBlur{in, out});
 }
 
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) {
+  parallel_for_2d_cpu(alpha.width, alpha.height, TrimapAlpha{trimap, alpha});
+}
+
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
   auto T0 = std::chrono::steady_clock::now();

@@ -174,6 +174,10 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
   parallel_for_2d_cuda(out.width, out.height, FeatureBlur{in, out});
 }
 
+void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) {
+  parallel_for_2d_cuda(alpha.width, alpha.height, TrimapAlpha{trimap, alpha});
+}
+
 BlockMattingSolver::CudaWorkspace* make_workspace() { return new BlockMattingSolver::CudaWorkspace; }
 void destroy_workspace(BlockMattingSolver::CudaWorkspace* ws) { delete ws; }
 
