@@ -22,8 +22,10 @@ namespace {
 struct AblationArgs {
   std::vector<std::string> in;
   std::string variants = "none,bilateral-kinfu,msda,msda:direction=0,msda:direction=2,msda:multiscale=0";
-  std::string json, md, backend = "cpu";
+  std::string json, md, backend = "cpu", roi;
   int frames = 2;
+  int plane_rank = 0;
+  int first_frame = 0;
   bool force = false;
 };
 
@@ -33,6 +35,8 @@ void run(const AblationArgs& a) {
   if (variants.empty()) throw UsageError("--variants: empty list");
   for (const auto& v : variants) eval::check_method_name(v);  // UsageError if bad
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
+  if (a.first_frame < 0) throw UsageError("--first-frame must be >= 0");
+  if (a.plane_rank < 0) throw UsageError("--plane-rank must be >= 0");
   const Device device = a.backend == "cuda" ? Device::CUDA : Device::CPU;
   if (device == Device::CUDA) require_device(device);
   nlohmann::json result = {{"task", "msda-ablation"}, {"variants", variants}, {"frames", a.frames}};
@@ -43,6 +47,9 @@ void run(const AblationArgs& a) {
     eval::FilterEvalOptions o;
     o.methods = variants;
     o.frames = a.frames;
+    o.roi = a.roi;
+    o.first_frame = a.first_frame;
+    o.plane_rank = a.plane_rank;
     o.device = device;
     o.write_meshes = false;
     o.figure_methods.clear();
@@ -72,6 +79,11 @@ void setup(CLI::App& app) {
   app.add_option("--variants", a->variants,
                  "comma-separated methods or aliases method:k=v[:k=v] (bilateral-kinfu = ratio base)");
   app.add_option("--frames", a->frames, "frames per sequence (0 = all)");
+  app.add_option("--first-frame", a->first_frame, "first frame evaluated in every --in");
+  app.add_option("--roi", a->roi,
+                 "region for every --in (as `tele3d eval filter --roi`); default: GT object / largest plane");
+  app.add_option("--plane-rank", a->plane_rank,
+                 "real data without --roi: evaluate the n-th largest automatic plane (0 = largest)");
   app.add_option("--backend", a->backend, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
   app.add_option("--json", a->json, "result JSON file")->required();
   app.add_option("--md", a->md, "Markdown table file");

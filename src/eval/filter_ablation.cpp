@@ -11,8 +11,11 @@
 namespace t3d::eval {
 
 const std::vector<std::string>& default_ablation_variants() {
-  static const std::vector<std::string> v = {"bilateral-kinfu", "msda", "msda:direction=0",
-                                             "msda:multiscale=0", "msda:slope=0"};
+  // slope=0 with and without direction=0: direction-awareness measured both next to the
+  // plane-slope term and in the thesis' literal range kernel (src/depth/README.md).
+  static const std::vector<std::string> v = {"bilateral-kinfu",  "msda",
+                                             "msda:direction=0", "msda:multiscale=0",
+                                             "msda:slope=0",     "msda:slope=0:direction=0"};
   return v;
 }
 
@@ -68,6 +71,8 @@ std::string ablation_markdown(const std::vector<std::pair<std::string, nlohmann:
         ++ratio_n[i];
       }
       if (number(m, "edge_rmse_mm")) md << "; edge " << fixed(m["edge_rmse_mm"].get<double>(), 1);
+      if (number(m, "flying_fraction"))
+        md << ", fly " << fixed(100.0 * m["flying_fraction"].get<double>(), 2) << "%";
       md << " |";
     }
     md << "\n";

@@ -17,8 +17,8 @@ const std::vector<std::string>& default_ablation_variants();
 void check_method_name(const std::string& name);
 
 // rows: (sequence label, evaluate_filters() result whose methods include the variants).
-// Cell: rmse_mm, "(ratio to bilateral-kinfu)" where that was evaluated, "; edge E" where the
-// edge-band RMSE applies; last row: mean ratio per variant.
+// Cell: rmse_mm, "(ratio to bilateral-kinfu)" where that was evaluated, "; edge E, fly F%" where
+// the edge-band RMSE and the flying-pixel fraction apply; last row: mean ratio per variant.
 std::string ablation_markdown(const std::vector<std::pair<std::string, nlohmann::json>>& rows,
                               const std::vector<std::string>& variants);
 

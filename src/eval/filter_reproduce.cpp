@@ -301,13 +301,15 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     results[c.name] = r;
   }
 
-  // ---- ablation (which part of msda earns its place), synthetic cases, first frame ------------
+  // ---- ablation (which part of msda earns its place), first frame of every case ---------------
+  // Synthetic and real cases in separate tables (each with its own mean ratio): the synthetic
+  // ones have ground truth and depth edges, the real ones only the plane-fit residual.
   const std::vector<std::string>& variants = default_ablation_variants();
-  std::vector<std::pair<std::string, json>> ablation_rows;
+  std::vector<std::pair<std::string, json>> ablation_rows, ablation_real_rows;
   json ablation_json = json::object();
   for (const auto& c : cases) {
-    if (c.group == "real" || !results.contains(c.name)) continue;
-    if (o.quick && c.name != "thesis-wall-1.0" && c.name != "room") continue;
+    if (!results.contains(c.name)) continue;
+    if (o.quick && c.name != "thesis-wall-1.0" && c.name != "room" && c.name != "walls_seq") continue;
     FilterEvalOptions ao = c.eval;
     ao.methods = variants;
     ao.frames = 1;
@@ -315,16 +317,23 @@ json reproduce_filter(const ReproduceFilterOptions& o) {
     ao.figure_methods.clear();
     auto seq = c.open();
     json r = evaluate_filters(*seq, default_method_factory(), ao);
-    ablation_rows.emplace_back(c.name, r);
+    (c.group == "real" ? ablation_real_rows : ablation_rows).emplace_back(c.name, r);
     ablation_json[c.name] = r["methods"];
   }
   std::ostringstream abl;
   abl << "## Ablation: msda with each part switched off\n\n"
-      << "RMSE (mm) of the fit residual in the case's region, (ratio to bilateral-kinfu), and the "
-         "edge-band RMSE where the scene has depth edges; first frame of each synthetic case, CPU. "
-         "`msda:k=v` is msda with option k set to v (`direction=0`: f_e = 1; `multiscale=0`: the "
-         "largest window everywhere; `slope=0`: the literal range kernel on D(q)).\n\n"
+      << "RMSE (mm) of the fit residual in the case's region, (ratio to bilateral-kinfu), and, "
+         "where the scene has depth edges, the edge-band RMSE and the fraction of flying pixels "
+         "in that band; first frame of each case, CPU. `msda:k=v` is msda with option k set to v "
+         "(`direction=0`: f_e = 1; `multiscale=0`: the largest window everywhere; `slope=0`: the "
+         "literal range kernel on D(q)). Direction-awareness: compare `msda` with "
+         "`msda:direction=0` (next to the plane-slope term) and `msda:slope=0` with "
+         "`msda:slope=0:direction=0` (the thesis' literal filter).\n\n"
+      << "### Synthetic cases\n\n"
       << ablation_markdown(ablation_rows, variants);
+  if (!ablation_real_rows.empty())
+    abl << "\n### Real frames (regions as in summary.md)\n\n"
+        << ablation_markdown(ablation_real_rows, variants);
 
   // ---- timing (Tables 3.1 and 3.2) ------------------------------------------------------------
   const int reps = o.quick ? 2 : 5;
