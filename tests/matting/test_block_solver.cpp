@@ -69,8 +69,24 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   }
   tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
   const std::vector<double> x = tm.last_solution();
-  const BlockPlan& plan = tm.last_plan();
-  ASSERT_GE(plan.blocks.size(), 4u);
+  const BlockPlan& solved = tm.last_plan();
+  ASSERT_GE(solved.blocks.size(), 4u);
+  // The CUDA backend builds the windows on the device (its plan has no window list): the oracle
+  // takes them from the host plan of the same blocks.
+  const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
+                                               s.f[2].trimap.cview()};
+  PlanOptions po;
+  po.margin = o.margin;
+  po.max_margin = o.max_margin;
+  po.spatial_windows = o.spatial_windows;
+  po.knn_windows = true;
+  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po);
+  ASSERT_EQ(plan.blocks.size(), solved.blocks.size());
+  for (std::size_t bi = 0; bi < plan.blocks.size(); ++bi) {
+    ASSERT_EQ(plan.blocks[bi].ex, solved.blocks[bi].ex);
+    ASSERT_EQ(plan.blocks[bi].ew, solved.blocks[bi].ew);
+    ASSERT_EQ(plan.blocks[bi].var_offset, solved.blocks[bi].var_offset);
+  }
   Frames f{};
   for (int i = 0; i < 3; ++i) {
     f.color[i] = s.f[i].color.cview();
