@@ -46,6 +46,11 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 }  // namespace
 
 SoakSummary SoakRecorder::summarize(double warmup_fraction, int min_warm_frames) const {
+  return summarize_soak(windows_, warmup_fraction, min_warm_frames);
+}
+
+SoakSummary summarize_soak(const std::vector<SoakWindow>& windows_, double warmup_fraction,
+                           int min_warm_frames) {
   SoakSummary s;
   if (windows_.empty()) return s;
   const int frames = windows_.back().end_frame;

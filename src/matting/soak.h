@@ -40,7 +40,6 @@ class SoakRecorder {
   void frame_done(int i, bool last);
   int every() const { return every_; }
   const std::vector<SoakWindow>& windows() const { return windows_; }
-  // Warm-up: the first max(warmup_fraction * frames, min_warm_frames) frames (at least one window).
   SoakSummary summarize(double warmup_fraction, int min_warm_frames) const;
 
  private:
@@ -49,6 +48,11 @@ class SoakRecorder {
   std::chrono::steady_clock::time_point t0_;
   std::vector<SoakWindow> windows_;
 };
+
+// Summary of recorded windows. Warm-up: the first max(warmup_fraction * frames, min_warm_frames)
+// frames (at least one window is kept).
+SoakSummary summarize_soak(const std::vector<SoakWindow>& windows, double warmup_fraction,
+                           int min_warm_frames);
 
 // The JSON fields shared by both soak tools: summary, checks (RSS growth < 5 %, |drift| < 5 %,
 // every frame processed) and the windows.

@@ -1,0 +1,1 @@
+tele3d_add_test(soak HOST test_soak.cpp LIBS tele3d_matting)
