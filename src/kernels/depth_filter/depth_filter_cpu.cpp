@@ -295,52 +295,6 @@ __attribute__((target("avx2"))) void dog8(const kernels::DogGradient& k, int x, 
     out[l] = kernels::Tensor3{ix * ix, ix * iy, iy * iy};
   }
 }
-
-// Stage 2b (kernels::Eigen2) for 4 neighbouring pixels: box sums per lane as the functor takes
-// them, then its double-precision closed form in 4 AVX2 lanes with the same operations in the
-// same order (IEEE sqrt and division, no FMA, the same selects), so e1 is bitwise the functor's.
-__attribute__((target("avx2"))) void eigen4(const kernels::Eigen2& k, int x, int y) {
-  const int w = k.scale.width, h = k.scale.height;
-  alignas(32) double a[4], b[4], c[4], has[4];
-  for (int l = 0; l < 4; ++l) {
-    const int px = x + l, r = k.scale(px, y) / 2;
-    a[l] = b[l] = c[l] = 0.0;
-    has[l] = 0.0;
-    if (r > 0) {
-      const kernels::Tensor3 t =
-          kernels::box_sum(k.integral, kernels::imax(px - r, 0), kernels::imax(y - r, 0),
-                           kernels::imin(px + r + 1, w), kernels::imin(y + r + 1, h));
-      a[l] = double(t.xx);
-      b[l] = double(t.xy);
-      c[l] = double(t.yy);
-      has[l] = 1.0;
-    }
-  }
-  const __m256d va = _mm256_load_pd(a), vb = _mm256_load_pd(b), vc = _mm256_load_pd(c);
-  const __m256d zero = _mm256_setzero_pd(), half = _mm256_set1_pd(0.5);
-  const __m256d tr = _mm256_add_pd(va, vc);
-  const __m256d hd = _mm256_mul_pd(half, _mm256_sub_pd(va, vc));
-  const __m256d disc = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(hd, hd), _mm256_mul_pd(vb, vb)));
-  const __m256d l1 = _mm256_add_pd(_mm256_mul_pd(half, tr), disc);
-  const __m256d coherent =
-      _mm256_cmp_pd(_mm256_mul_pd(_mm256_set1_pd(2.0), disc),
-                    _mm256_mul_pd(_mm256_set1_pd(double(k.coherence_min)), tr), _CMP_GE_OQ);
-  const __m256d vy = _mm256_sub_pd(l1, va), ux = _mm256_sub_pd(l1, vc);
-  const __m256d nv = _mm256_add_pd(_mm256_mul_pd(vb, vb), _mm256_mul_pd(vy, vy));
-  const __m256d nu = _mm256_add_pd(_mm256_mul_pd(ux, ux), _mm256_mul_pd(vb, vb));
-  const __m256d pick_u = _mm256_cmp_pd(nu, nv, _CMP_GT_OQ);
-  const __m256d ex = _mm256_blendv_pd(vb, ux, pick_u), ey = _mm256_blendv_pd(vy, vb, pick_u);
-  const __m256d len = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey)));
-  const __m256d ok = _mm256_and_pd(
-      _mm256_and_pd(_mm256_cmp_pd(_mm256_load_pd(has), zero, _CMP_GT_OQ),
-                    _mm256_cmp_pd(tr, zero, _CMP_GT_OQ)),
-      _mm256_and_pd(coherent, _mm256_cmp_pd(len, zero, _CMP_GT_OQ)));
-  alignas(16) float fx[4], fy[4];
-  _mm_store_ps(fx, _mm256_cvtpd_ps(_mm256_and_pd(_mm256_div_pd(ex, len), ok)));
-  _mm_store_ps(fy, _mm256_cvtpd_ps(_mm256_and_pd(_mm256_div_pd(ey, len), ok)));
-  Vec2f* out = k.e1.row(y) + x;
-  for (int l = 0; l < 4; ++l) out[l] = Vec2f{fx[l], fy[l]};
-}
 #endif
 }  // namespace
 
@@ -390,20 +344,7 @@ void msda_direction(ImageView<const std::uint16_t> depth, ImageView<const std::u
 #endif
     parallel_for_2d_cpu(depth.width, depth.height, dog);
   integral(depth.width, depth.height, ii, [&](int x, int y) { return tensor(x, y); });
-  const kernels::Eigen2 eig{ii, scale, e1, coherence_min};
-#ifdef T3D_DEPTH_AVX2
-  if (use_avx2()) {
-    const int w = depth.width;
-#pragma omp parallel for schedule(static)
-    for (int y = 0; y < depth.height; ++y) {
-      int x = 0;
-      for (; x + 4 <= w; x += 4) eigen4(eig, x, y);
-      for (; x < w; ++x) eig(x, y);
-    }
-    return;
-  }
-#endif
-  parallel_for_2d_cpu(depth.width, depth.height, eig);
+  parallel_for_2d_cpu(depth.width, depth.height, kernels::Eigen2{ii, scale, e1, coherence_min});
 }
 
 void msda_filter(ImageView<const std::uint16_t> depth, ImageView<const std::uint8_t> scale,
