@@ -23,9 +23,11 @@ struct EvalMasksArgs {
   int frames = 0;
   // Variants of the thesis' defaults for the measurements in src/matting/README.md.
   int edge_search_px = matting::PreprocessOptions{}.edge_search_px;
+  bool vertical_vote = matting::PreprocessOptions{}.vertical_vote;
   int erode_iterations = matting::TrimapOptions{}.erode_iterations;
   int dilate_iterations = matting::TrimapOptions{}.dilate_iterations;
-  bool color_shadow = false;
+  bool color_shadow = matting::ColorShadowOptions{}.enabled;
+  bool color_shadow_gate = matting::ColorShadowOptions{}.depth_gate;
   bool force = false;
 };
 
@@ -37,9 +39,11 @@ void run_eval_masks(const EvalMasksArgs& a) {
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;
   o.foreground.preprocess.edge_search_px = a.edge_search_px;
+  o.foreground.preprocess.vertical_vote = a.vertical_vote;
   o.foreground.trimap.erode_iterations = a.erode_iterations;
   o.foreground.trimap.dilate_iterations = a.dilate_iterations;
   o.foreground.background.color_shadow.enabled = a.color_shadow;
+  o.foreground.background.color_shadow.depth_gate = a.color_shadow_gate;
   o.foreground.preprocess.validate();
   o.foreground.trimap.validate();
   std::vector<nlohmann::json> videos;
@@ -52,10 +56,10 @@ void run_eval_masks(const EvalMasksArgs& a) {
   }
   nlohmann::json result = eval::summarize_masks(videos);
   result["options"] = {{"fusion", a.fusion}, {"backend", a.backend}, {"frames", a.frames},
-                       {"edge_search_px", a.edge_search_px},
+                       {"edge_search_px", a.edge_search_px}, {"vertical_vote", a.vertical_vote},
                        {"erode_iterations", a.erode_iterations},
                        {"dilate_iterations", a.dilate_iterations},
-                       {"color_shadow", a.color_shadow}};
+                       {"color_shadow", a.color_shadow}, {"color_shadow_gate", a.color_shadow_gate}};
   eval::write_result_json(a.json, result, a.force);
   tools::info("eval masks: wrote " + a.json);
 }
@@ -69,10 +73,16 @@ void setup_eval_masks(CLI::App& sub) {
   sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
   sub.add_option("--edge-search-px", a->edge_search_px,
                  "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
+  sub.add_flag("--vertical-vote,!--no-vertical-vote", a->vertical_vote,
+               "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
   sub.add_option("--erode-iterations", a->erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
   sub.add_option("--dilate-iterations", a->dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
-  sub.add_flag("--color-shadow", a->color_shadow,
-               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity)");
+  sub.add_flag("--color-shadow,!--no-color-shadow", a->color_shadow,
+               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity); "
+               "--no-color-shadow: the thesis' colour mask");
+  sub.add_flag("--color-shadow-gate,!--no-color-shadow-gate", a->color_shadow_gate,
+               "colour shadow test only where the depth mask says background with measured or "
+               "shadow-filled depth (--no-color-shadow-gate: everywhere)");
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_masks(*a); });
 }

@@ -29,9 +29,11 @@ struct MatteArgs {
   std::string fusion = "adaptive";
   int background_frames = -1;
   int edge_search_px = matting::PreprocessOptions{}.edge_search_px;
+  bool vertical_vote = matting::PreprocessOptions{}.vertical_vote;
   int erode_iterations = matting::TrimapOptions{}.erode_iterations;
   int dilate_iterations = matting::TrimapOptions{}.dilate_iterations;
-  bool color_shadow = false;
+  bool color_shadow = matting::ColorShadowOptions{}.enabled;
+  bool color_shadow_gate = matting::ColorShadowOptions{}.depth_gate;
   bool force = false;
 };
 
@@ -45,9 +47,11 @@ void run_matte(const MatteArgs& a) {
   fo.trimap.fusion = matting::fusion_from_string(a.fusion);
   fo.background_frames = a.background_frames;
   fo.preprocess.edge_search_px = a.edge_search_px;
+  fo.preprocess.vertical_vote = a.vertical_vote;
   fo.trimap.erode_iterations = a.erode_iterations;
   fo.trimap.dilate_iterations = a.dilate_iterations;
   fo.background.color_shadow.enabled = a.color_shadow;
+  fo.background.color_shadow.depth_gate = a.color_shadow_gate;
   fo.preprocess.validate();
   fo.trimap.validate();
   fo.time_stages = true;
@@ -100,10 +104,10 @@ void run_matte(const MatteArgs& a) {
                          {"background_frames", pipeline.background_frames()},
                          {"stages", a.stages},
                          {"fusion", a.fusion},
-                         {"edge_search_px", a.edge_search_px},
+                         {"edge_search_px", a.edge_search_px}, {"vertical_vote", a.vertical_vote},
                          {"erode_iterations", a.erode_iterations},
                          {"dilate_iterations", a.dilate_iterations},
-                         {"color_shadow", a.color_shadow},
+                         {"color_shadow", a.color_shadow}, {"color_shadow_gate", a.color_shadow_gate},
                          {"backend", a.backend},
                          {"latency_frames", matting::ForegroundPipeline::kLatencyFrames},
                          {"stages_ms", {{"upload", t.upload / n},
@@ -128,10 +132,16 @@ void setup_matte(CLI::App& sub) {
                  "background-only leading frames (default: the sequence's)");
   sub.add_option("--edge-search-px", a->edge_search_px,
                  "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
+  sub.add_flag("--vertical-vote,!--no-vertical-vote", a->vertical_vote,
+               "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
   sub.add_option("--erode-iterations", a->erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
   sub.add_option("--dilate-iterations", a->dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
-  sub.add_flag("--color-shadow", a->color_shadow,
-               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity)");
+  sub.add_flag("--color-shadow,!--no-color-shadow", a->color_shadow,
+               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity); "
+               "--no-color-shadow: the thesis' colour mask");
+  sub.add_flag("--color-shadow-gate,!--no-color-shadow-gate", a->color_shadow_gate,
+               "colour shadow test only where the depth mask says background with measured or "
+               "shadow-filled depth (--no-color-shadow-gate: everywhere)");
   sub.add_flag("--force", a->force, "replace an existing output folder");
   sub.callback([a] { run_matte(*a); });
 }

@@ -91,10 +91,14 @@ void BackgroundModel::process_color(const Image<Rgb8>& color, Image<std::uint8_t
 
 void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                               DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
-                              Image<std::uint8_t>& mask_depth) {
+                              Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class) {
   if (color.width() != depth.width() || color.height() != depth.height() ||
       color.device() != depth.device())
     throw std::invalid_argument("BackgroundModel: colour and depth differ in size or device");
+  const ColorShadowOptions& cs = opt_.color_shadow;
+  const bool gate = cs.enabled && cs.depth_gate;
+  if (gate && (!nmd_class || nmd_class->device() != color.device()))
+    throw std::invalid_argument("BackgroundModel: the depth-gated colour shadow test needs nmd_class");
   bind(color.width(), color.height(), color.device());
   const Device d = color.device();
   ensure_model(color_model_, color.width(), color.height(), opt_.color.nmixtures, d);
@@ -104,14 +108,16 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
   const float rate = next_learning_rate();
   gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(),
                  params(opt_.color, 3, rate), d);
-  if (opt_.color_shadow.enabled) {
-    const ColorShadowOptions& cs = opt_.color_shadow;
-    const ColorShadowParams sp{opt_.color.nmixtures, cs.beta_lo, cs.beta_hi,
-                               cs.chroma * cs.chroma, 16.f * 16.f * 3.f};  // |mu| < 16 levels/ch: too dark
-    color_shadow_suppress(color.view(), color_model_.cview(), mask_color.view(), sp, d);
-  }
   gmm_depth_update(depth.view(), depth_model_.view(), mask_depth.view(),
                    params(opt_.depth, 1, rate), to_disp, d);
+  if (cs.enabled) {
+    const ColorShadowParams sp{opt_.color.nmixtures, cs.beta_lo, cs.beta_hi,
+                               cs.chroma * cs.chroma, 16.f * 16.f * 3.f,  // |mu| < 16 levels/ch: too dark
+                               gate};
+    color_shadow_suppress(color.view(), color_model_.cview(), mask_color.view(),
+                          gate ? mask_depth.cview() : ImageView<const std::uint8_t>{},
+                          gate ? nmd_class->cview() : ImageView<const std::uint8_t>{}, sp, d);
+  }
   ++frames_;
 }
 

@@ -26,10 +26,13 @@ struct GmmOptions {
 // with nearly the same chromaticity is a shadow on the background. See README.md for the
 // measured effect.
 struct ColorShadowOptions {
-  bool enabled = false;   // off = the thesis' colour mask
+  bool enabled = true;    // ours (measured, README.md); false = the thesis' colour mask
   float beta_lo = 0.4f;   // (0, beta_hi) darkest brightness ratio still taken as shadow
   float beta_hi = 0.95f;  // (beta_lo, 1] a shadow is at least this much darker
   float chroma = 0.1f;    // (0, 1) max colour distortion relative to the shadowed background
+  // Ours: the test applies only where the depth mask says background and the depth there is
+  // measured or shadow-filled (ColorShadowParams::depth_gate); false = the ungated test.
+  bool depth_gate = true;
   void validate() const;  // throws UsageError
 };
 
@@ -52,10 +55,11 @@ class BackgroundModel : public FrameStage {
   const BackgroundModelOptions& options() const { return opt_; }
 
   // One frame (colour and hole-filled depth, on `device`): updates both mixtures and writes the
-  // masks (resized on `device`). to_disp converts raw depth to disparity units.
+  // masks (resized on `device`). to_disp converts raw depth to disparity units. nmd_class (the
+  // preprocessing's classes of `depth`) is needed by the depth-gated colour shadow test only.
   void process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
-               Image<std::uint8_t>& mask_depth);
+               Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class = nullptr);
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

@@ -93,7 +93,8 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   }
   {
     StageTimer t(opt_.time_stages, d, times_.background);
-    background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth);
+    background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
+                        &r.nmd_class);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);

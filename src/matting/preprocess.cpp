@@ -49,6 +49,7 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.min_width_px = opt_.min_shadow_width_px;
   p.fill_pixels = opt_.fill_pixels;
   p.edge_search_px = opt_.edge_search_px;
+  p.vertical_vote = opt_.vertical_vote ? 1 : 0;
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
   return p;
 }

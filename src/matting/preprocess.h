@@ -19,6 +19,9 @@ struct PreprocessOptions {
   // this many px left / right of the run (0 = Yu's neighbours). 2 = the edge jitter of a
   // Kinect-v1 (lateral noise + misregistration); see nmd_impl.h and src/matting/README.md.
   int edge_search_px = 2;
+  // Ours: the NMD runs of the rows above and below vote on a run's class (see nmd_impl.h,
+  // row_vote); false = Yu's per-scanline decision.
+  bool vertical_vote = true;
   float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
   bool temporal = true;              // false: frame t alone (no latency, no temporal average)
   int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral

@@ -2,6 +2,7 @@
 // learned by the mixture, each with a known answer from the brightness ratio and chromaticity
 // (computed here in double precision), on every device; off by default (the thesis' mask).
 #include <cmath>
+#include <stdexcept>
 
 #include "device_test.h"
 #include "matting/background_model.h"
@@ -50,6 +51,7 @@ TEST_P(ColorShadowTest, DarkerSameChromaIsShadowOtherColoursStayForeground) {
   for (bool enabled : {false, true}) {
     BackgroundModelOptions o;
     o.color_shadow.enabled = enabled;
+    o.color_shadow.depth_gate = false;  // the Horprasert rule alone (the gate: next test)
     BackgroundModel model(o);
     Image<std::uint8_t> mc, md;
     for (int t = 0; t < 60; ++t) {
@@ -82,19 +84,74 @@ TEST_P(ColorShadowTest, DarkerSameChromaIsShadowOtherColoursStayForeground) {
   }
 }
 
+// The depth gate: the same shadow-coloured patch over the whole test band; the depth is the
+// wall's (measured), nearer than the wall (depth foreground), or the wall's with NMD classes
+// shadow (filled) or noise. Only the first and the shadow-filled columns may become background.
+TEST_P(ColorShadowTest, DepthGateKeepsPixelsWithForegroundOrUnreliableDepth) {
+  test::BoxScene s;
+  s.noise_sigma = 1;
+  const Rgb8 dark{140, 140, 133};  // x0.70 of the wall, same chroma
+  ASSERT_TRUE(is_shadow(dark, s.wall, 0.4, 0.95, 0.1));
+  // Column bands of rows 20..60: [20,50) wall depth valid, [50,80) depth 1.5 m (foreground),
+  // [80,110) wall depth class shadow, [110,140) wall depth class noise.
+  BackgroundModelOptions o;
+  o.color_shadow.enabled = true;
+  BackgroundModel model(o);
+  Image<std::uint8_t> mc, md;
+  Image<std::uint8_t> cls(s.width, s.height, Device::CPU);
+  cls.set_zero();
+  const auto cls_dev = on_device(cls);
+  const DepthToDisparity to_disp{s.fx * s.baseline * 8.f * 1000.f};
+  for (int t = 0; t < 60; ++t) {
+    const Frame f = s.frame(t, false);
+    model.process(on_device(f.color), on_device(f.depth), to_disp, mc, md, &cls_dev);
+  }
+  Frame f = s.frame(60, false);
+  for (int y = 20; y < 60; ++y)
+    for (int x = 20; x < 140; ++x) {
+      f.color(x, y) = dark;
+      if (x >= 50 && x < 80) f.depth(x, y) = 1500;
+      if (x >= 80 && x < 110) cls(x, y) = kClassShadow;
+      if (x >= 110 && x < 140) cls(x, y) = kClassNoise;
+    }
+  const auto cls2 = on_device(cls);
+  model.process(on_device(f.color), on_device(f.depth), to_disp, mc, md, &cls2);
+  const auto c = mc.to(Device::CPU), d = md.to(Device::CPU);
+  for (int y = 20; y < 60; ++y)
+    for (int x = 20; x < 140; ++x) {
+      const bool depth_fg = x >= 50 && x < 80;
+      ASSERT_EQ(d(x, y), depth_fg ? 255 : 0) << x << "," << y;
+      const bool suppressed = !depth_fg && x < 110;
+      ASSERT_EQ(c(x, y), suppressed ? 0 : 255) << x << "," << y;
+    }
+  // Without nmd_class the gated test cannot run.
+  EXPECT_THROW(model.process(on_device(f.color), on_device(f.depth), to_disp, mc, md),
+               std::invalid_argument);
+}
+
 TEST_P(ColorShadowTest, MatchesTheCpuBackendExactly) {
   test::BoxScene s;
   s.noise_sigma = 25;  // many pixels near every decision boundary
-  BackgroundModelOptions o;
-  o.color_shadow.enabled = true;
-  BackgroundModel cpu(o), dev(o);
-  Image<std::uint8_t> mc, md, gc, gd;
-  for (int t = 0; t < 70; ++t) {
-    const Frame f = s.frame(t, t >= 60, t - 60);
-    cpu.process(f.color, f.depth, {s.fx * s.baseline * 8.f * 1000.f}, mc, md);
-    dev.process(on_device(f.color), on_device(f.depth), {s.fx * s.baseline * 8.f * 1000.f}, gc, gd);
-    const auto g = gc.to(Device::CPU);
-    for (std::size_t i = 0; i < mc.size(); ++i) ASSERT_EQ(g.data()[i], mc.data()[i]) << t << " " << i;
+  for (bool gate : {false, true}) {
+    BackgroundModelOptions o;
+    o.color_shadow.enabled = true;
+    o.color_shadow.depth_gate = gate;
+    BackgroundModel cpu(o), dev(o);
+    Image<std::uint8_t> mc, md, gc, gd;
+    Image<std::uint8_t> cls(s.width, s.height, Device::CPU);
+    for (int t = 0; t < 70; ++t) {
+      const Frame f = s.frame(t, t >= 60, t - 60);
+      for (int y = 0; y < s.height; ++y)  // classes as the preprocessing writes them, varied
+        for (int x = 0; x < s.width; ++x)
+          cls(x, y) = f.depth(x, y) == 0 ? kClassShadow : ((x * 7 + y * 3 + t) % 5 == 0 ? kClassNoise : kClassValid);
+      const auto cls_dev = on_device(cls);
+      cpu.process(f.color, f.depth, {s.fx * s.baseline * 8.f * 1000.f}, mc, md, &cls);
+      dev.process(on_device(f.color), on_device(f.depth), {s.fx * s.baseline * 8.f * 1000.f}, gc, gd,
+                  &cls_dev);
+      const auto g = gc.to(Device::CPU);
+      for (std::size_t i = 0; i < mc.size(); ++i)
+        ASSERT_EQ(g.data()[i], mc.data()[i]) << "gate " << gate << " " << t << " " << i;
+    }
   }
 }
 

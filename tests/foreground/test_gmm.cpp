@@ -30,7 +30,9 @@ class BackgroundModelTest : public test::DeviceTest {};
 
 TEST_P(BackgroundModelTest, LearnsTheWallAndFindsTheBox) {
   const test::BoxScene s;
-  BackgroundModel model;
+  BackgroundModelOptions thesis;
+  thesis.color_shadow.enabled = false;  // the thesis' mixtures alone (colour shadow: own tests)
+  BackgroundModel model(thesis);
   Image<std::uint8_t> mc, md;
   for (int t = 0; t < 60; ++t) {
     const Frame f = s.frame(t, false);
@@ -58,6 +60,7 @@ TEST_P(BackgroundModelTest, LearnsTheWallAndFindsTheBox) {
 TEST_P(BackgroundModelTest, FrozenModelKeepsAStillObjectForeground) {
   const test::BoxScene s;
   BackgroundModelOptions o;
+  o.color_shadow.enabled = false;  // the thesis' mixtures alone
   o.update_online = false;
   o.learn_frames = 20;
   o.history = 20;
@@ -92,6 +95,7 @@ TEST_P(BackgroundModelTest, MatchesTheCpuBackendExactly) {
   std::normal_distribution<float> noise(0.f, 3.f);
   const int w = 67, h = 41;
   BackgroundModelOptions o;
+  o.color_shadow.enabled = false;  // parity of the mixtures (colour shadow: test_color_shadow)
   o.history = 30;
   BackgroundModel ref(o), dev(o);
   Image<Rgb8> base(w, h, Device::CPU);

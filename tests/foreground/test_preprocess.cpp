@@ -99,6 +99,7 @@ TEST_P(PreprocessTest, ShadowSplitOrEndedByAStrayPixelIsShadowWithEdgeSearch) {
   for (int search : {0, 1, 2}) {
     PreprocessOptions opt;
     opt.edge_search_px = search;
+    opt.vertical_vote = false;  // the scanline rule alone (the vote: next test)
     const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, geometry(s), device());
     const char* msg = "edge_search_px ";
     // First part of the split shadow: Yu's neighbours are box and wall already.
@@ -111,6 +112,40 @@ TEST_P(PreprocessTest, ShadowSplitOrEndedByAStrayPixelIsShadowWithEdgeSearch) {
       EXPECT_EQ(o.cls(x, y_end), search >= 1 ? kClassShadow : kClassNoise) << msg << search;
     // Untouched rows: the plain shadow under every setting.
     for (int x = x1; x < x1 + 3; ++x) EXPECT_EQ(o.cls(x, 70), kClassShadow) << msg << search;
+  }
+}
+
+// The vertical vote against the scene's construction: a run whose scanline test disagrees with
+// the runs of both neighbouring rows takes their class; without neighbouring NMD it keeps its own.
+TEST_P(PreprocessTest, VerticalVoteGivesAnIsolatedRunItsNeighboursClass) {
+  test::BoxScene s;
+  s.z_box = 2.5f;  // 2.9 px shadow
+  Frame f = s.frame(0, true);
+  const auto wall = std::uint16_t(std::lround(s.z_wall * s.depth_scale));
+  const auto box = std::uint16_t(std::lround(s.z_box * s.depth_scale));
+  const int x1 = s.box_x1, y_split = 40;
+  f.depth(x1 + 1, y_split) = wall;  // split shadow: second part is noise for Yu (search 0)
+  // A pole of box depth at x = 120, rows 100..104, with NMD runs right of it: 12 px (noise:
+  // |12 - 2.9| > 7) in rows 100, 101, 103, 104, 3 px (shadow for Yu) in row 102.
+  for (int y = 100; y <= 104; ++y) {
+    f.depth(120, y) = box;
+    const int len = y == 102 ? 3 : 12;
+    for (int x = 121; x < 121 + len; ++x) f.depth(x, y) = 0;
+  }
+  // An isolated 2 px hole on the flat wall (noise: no occluder), no NMD above or below.
+  f.depth(140, 20) = f.depth(141, 20) = 0;
+  for (bool vote : {false, true}) {
+    PreprocessOptions opt;
+    opt.edge_search_px = 0;
+    opt.vertical_vote = vote;
+    const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, geometry(s), device());
+    EXPECT_EQ(o.cls(x1 + 2, y_split), vote ? kClassShadow : kClassNoise) << "vote " << vote;
+    EXPECT_EQ(o.cls(x1, y_split), kClassShadow) << "vote " << vote;
+    for (int x = 121; x < 124; ++x)
+      EXPECT_EQ(o.cls(x, 102), vote ? kClassNoise : kClassShadow) << "vote " << vote << " x " << x;
+    for (int y : {100, 101, 103, 104}) EXPECT_EQ(o.cls(125, y), kClassNoise) << "vote " << vote;
+    EXPECT_EQ(o.cls(140, 20), kClassNoise) << "vote " << vote;
+    for (int x = x1; x < x1 + 3; ++x) EXPECT_EQ(o.cls(x, 70), kClassShadow) << "vote " << vote;
   }
 }
 

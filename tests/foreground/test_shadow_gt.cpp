@@ -34,6 +34,7 @@ TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
     for (int search : {0, 2}) {
       matting::PreprocessOptions o;
       o.edge_search_px = search;
+      o.vertical_vote = false;  // the scanline rules (the vote: next test)
       o.temporal = false;
       Image<std::uint16_t> filled;
       Image<std::uint8_t> cls;
@@ -53,4 +54,40 @@ TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
   ASSERT_GT(yu.tp + yu.fn, 1000) << "the frames must show projector shadows";
   EXPECT_GT(ours.r(), yu.r() + 0.02);
   EXPECT_GT(ours.f(), yu.f());
+}
+
+// The vertical vote (rows above and below vote on a run's class) against the same labels, with
+// the default edge search: the F-measure of shadow detection must rise.
+TEST(ShadowGroundTruth, VerticalVoteRaisesFOnAnActorSequence) {
+  synth::GenOptions g;
+  g.frames = 120;
+  auto gen = synth::make_generator("actor-7", g);  // close to the camera: wide shadows
+  const SequenceInfo& info = gen->info();
+  const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale};
+  PR off, on;
+  for (int i : {80, 95, 110}) {
+    synth::SynthFrame f;
+    gen->render(i, f, {true, false, false});
+    ASSERT_FALSE(f.gt.nmd_label.empty());
+    for (bool vote : {false, true}) {
+      matting::PreprocessOptions o;
+      o.vertical_vote = vote;
+      o.temporal = false;
+      Image<std::uint16_t> filled;
+      Image<std::uint8_t> cls;
+      matting::Preprocessor(o).process(nullptr, f.frame, nullptr, geo, filled, cls);
+      PR& c = vote ? on : off;
+      for (std::size_t k = 0; k < cls.size(); ++k) {
+        if (f.frame.depth.data()[k] != 0) continue;
+        const bool p = cls.data()[k] == kClassShadow, t = f.gt.nmd_label.data()[k] == kNmdShadow;
+        c.tp += p && t;
+        c.fp += p && !t;
+        c.fn += !p && t;
+      }
+    }
+  }
+  std::cout << "no vote: P " << off.p() << " R " << off.r() << "; vote: P " << on.p() << " R "
+            << on.r() << "\n";
+  ASSERT_GT(off.tp + off.fn, 1000) << "the frames must show projector shadows";
+  EXPECT_GT(on.f(), off.f());
 }

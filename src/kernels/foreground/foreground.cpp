@@ -34,13 +34,18 @@ void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
 }
 
 void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
-                           ImageView<std::uint8_t> mask, const ColorShadowParams& p,
+                           ImageView<std::uint8_t> mask, ImageView<const std::uint8_t> depth_mask,
+                           ImageView<const std::uint8_t> nmd_class, const ColorShadowParams& p,
                            Device device) {
   same_size(color, mask, "color_shadow_suppress");
+  if (p.depth_gate) {
+    same_size(color, depth_mask, "color_shadow_suppress (depth mask)");
+    same_size(color, nmd_class, "color_shadow_suppress (nmd class)");
+  }
   if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures || model.width != color.width * p.nmixtures ||
       model.height != color.height)
     throw std::invalid_argument("color_shadow_suppress: model size");
-  T3D_DISPATCH(device, color_shadow_suppress, color, model, mask, p);
+  T3D_DISPATCH(device, color_shadow_suppress, color, model, mask, depth_mask, nmd_class, p);
 }
 
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,

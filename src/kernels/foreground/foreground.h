@@ -18,9 +18,11 @@ void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> mo
                       ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
                       Device device);
 // Optional (not in the thesis): colour-mask pixels that look like cast shadows on the
-// background become background (ColorShadowParams). model as for gmm_rgb_update.
+// background become background (ColorShadowParams). model as for gmm_rgb_update. depth_mask
+// and nmd_class (frame size) are read only when p.depth_gate (else they may be empty views).
 void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
-                           ImageView<std::uint8_t> mask, const ColorShadowParams& p,
+                           ImageView<std::uint8_t> mask, ImageView<const std::uint8_t> depth_mask,
+                           ImageView<const std::uint8_t> nmd_class, const ColorShadowParams& p,
                            Device device);
 
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
@@ -50,7 +52,8 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   void gmm_depth_update(ImageView<const std::uint16_t>, ImageView<Gauss1>,                     \
                         ImageView<std::uint8_t>, const GmmParams&, DepthToDisparity);          \
   void color_shadow_suppress(ImageView<const Rgb8>, ImageView<const GaussRgb>,                \
-                             ImageView<std::uint8_t>, const ColorShadowParams&);               \
+                             ImageView<std::uint8_t>, ImageView<const std::uint8_t>,           \
+                             ImageView<const std::uint8_t>, const ColorShadowParams&);         \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
                          ImageView<std::uint8_t>, const ShadowParams&);                        \

@@ -51,6 +51,12 @@ struct ColorShadowParams {
   float beta_hi;   // a shadow is darker than this (0.95)
   float chroma2;   // chroma^2: squared relative colour distortion (0.1^2)
   float min_mu2;   // |mu|^2 below this: too dark to tell, left foreground
+  // Depth gate (ours): with a depth mask and NMD classes given, only pixels where the depth mask
+  // says background and the depth is measured (class valid) or shadow-filled (class shadow: the
+  // run takes the background's depth right of it) may become background. A cast shadow lies on
+  // the wall or floor, whose depth matches the background model; dark clothing in front of the
+  // wall has foreground depth and stays foreground.
+  bool depth_gate;
 };
 
 // NMD classes written by the preprocessing kernels (nmd_class image).
@@ -68,6 +74,7 @@ struct ShadowParams {
   float min_width_px;   // a shadow needs an occluder: theoretical width >= this
   int fill_pixels;      // N valid pixels right of the run for the trimmed mean (8)
   int edge_search_px;   // z_left / z_right: nearest / farthest valid depth this far beyond the run
+  int vertical_vote;    // 1: the rows above and below vote on a run's class (nmd_impl.h), 0: off
   float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
 };
 

@@ -15,8 +15,10 @@ void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> mo
 }
 
 void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
-                           ImageView<std::uint8_t> mask, const ColorShadowParams& p) {
-  parallel_for_2d_cuda(color.width, color.height, kernels::ColorShadowSuppress{color, model, mask, p});
+                           ImageView<std::uint8_t> mask, ImageView<const std::uint8_t> depth_mask,
+                           ImageView<const std::uint8_t> nmd_class, const ColorShadowParams& p) {
+  parallel_for_2d_cuda(color.width, color.height,
+                       kernels::ColorShadowSuppress{color, model, mask, depth_mask, nmd_class, p});
 }
 
 }  // namespace cuda

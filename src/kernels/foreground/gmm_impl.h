@@ -233,10 +233,17 @@ struct ColorShadowSuppress {
   ImageView<const Rgb8> color;
   ImageView<const GaussRgb> model;
   ImageView<std::uint8_t> mask;
+  ImageView<const std::uint8_t> depth_mask;  // used when p.depth_gate (0 = background)
+  ImageView<const std::uint8_t> nmd_class;   // used when p.depth_gate (NmdClass)
   ColorShadowParams p;
 
   T3D_HD void operator()(int x, int y) const {
     if (mask(x, y) == 0) return;
+    if (p.depth_gate) {
+      if (depth_mask(x, y) != 0) return;
+      const std::uint8_t c = nmd_class(x, y);
+      if (c != kClassValid && c != kClassShadow) return;
+    }
     const GaussRgb& g = model.row(y)[x * p.nmixtures];
     if (!(g.weight > 0.f)) return;
     const Rgb8 c = color(x, y);

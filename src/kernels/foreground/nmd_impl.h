@@ -47,6 +47,60 @@ T3D_HD inline std::uint16_t round_depth(float v) {
   return r >= 65535.f ? std::uint16_t(65535) : std::uint16_t(r);
 }
 
+// Yu et al.'s test of the NMD run [x, end) of row y (x its object-edge pixel, end the first
+// valid pixel right of it or the width): shadow when its length is within threshold_px of the
+// theoretical width fb (1/z_left - 1/z_right) >= min_width_px. A run touching either image
+// border is noise.
+T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int end, int y,
+                                 const ShadowParams& p) {
+  if (x <= 0 || end >= cur.width) return false;
+  const int len = end - x;
+  // z_left is the occluder's depth, z_right the shadowed background's (Yu et al.). Yu reads
+  // them at the run's two neighbours. Near depth edges a sensor's lateral noise and the
+  // colour-depth misregistration move pixels by 1-2 px, so a shadow a few px wide is often
+  // split by a background pixel (its second part then starts right of a background pixel:
+  // z_left = z_right, width 0, "noise"), or ends at a stray occluder pixel. We therefore take
+  // the nearest valid depth among the edge_search_px valid-or-not pixels left of the run and
+  // the farthest among those right of it; edge_search_px = 0 is Yu's literal rule.
+  std::uint16_t rl = cur(x - 1, y), rr = cur(end, y);
+  for (int i = x - 2; i >= 0 && i >= x - 1 - p.edge_search_px; --i) {
+    const std::uint16_t v = cur(i, y);
+    if (v != 0 && v < rl) rl = v;
+  }
+  for (int i = end + 1; i < cur.width && i <= end + p.edge_search_px; ++i) {
+    const std::uint16_t v = cur(i, y);
+    if (v > rr) rr = v;
+  }
+  const float zl = float(rl) / p.depth_scale;
+  const float zr = float(rr) / p.depth_scale;
+  const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
+  const float diff = float(len) - width;
+  return width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
+}
+
+// Vertical consistency (ours, p.vertical_vote): an occlusion shadow is a band along the
+// occluder's right edge, so the NMD runs of the rows above and below overlap it and are
+// shadows too, while an isolated misclassified run (a 1-2 px shadow split by a stray pixel,
+// a short dropout next to a depth step) disagrees with its neighbours. Vote of row yy over the
+// columns [x, end): +1 when an NMD run of that row overlapping them passes Yu's test, else -1
+// when any NMD pixel lies there, 0 when none does (or yy is outside the image).
+T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, int x, int end, int yy,
+                           const ShadowParams& p) {
+  if (yy < 0 || yy >= cur.height) return 0;
+  int vote = 0;
+  for (int i = x; i < end; ++i) {
+    if (cur(i, yy) != 0) continue;
+    int s = i;
+    while (s > 0 && cur(s - 1, yy) == 0) --s;
+    int e = i;
+    while (e < cur.width && cur(e, yy) == 0) ++e;
+    if (run_is_shadow(cur, s, e, yy, p)) return 1;
+    vote = -1;
+    i = e;  // the run is decided; continue right of it
+  }
+  return vote;
+}
+
 struct NmdRuns {
   ImageView<const std::uint16_t> prev, cur, next;  // prev/next: empty view when absent
   ImageView<std::uint16_t> filled;
@@ -63,32 +117,14 @@ struct NmdRuns {
     if (x > 0 && cur(x - 1, y) == 0) return;  // inside a run: its first pixel's thread fills it
     int end = x;                                // first valid pixel right of the run, or width
     while (end < cur.width && cur(end, y) == 0) ++end;
-    const int len = end - x;
     const int q0 = end - 1;
 
-    bool shadow = false;
-    if (x > 0 && end < cur.width) {
-      // z_left is the occluder's depth, z_right the shadowed background's (Yu et al.). Yu reads
-      // them at the run's two neighbours. Near depth edges a sensor's lateral noise and the
-      // colour-depth misregistration move pixels by 1-2 px, so a shadow a few px wide is often
-      // split by a background pixel (its second part then starts right of a background pixel:
-      // z_left = z_right, width 0, "noise"), or ends at a stray occluder pixel. We therefore take
-      // the nearest valid depth among the edge_search_px valid-or-not pixels left of the run and
-      // the farthest among those right of it; edge_search_px = 0 is Yu's literal rule.
-      std::uint16_t rl = cur(x - 1, y), rr = cur(end, y);
-      for (int i = x - 2; i >= 0 && i >= x - 1 - p.edge_search_px; --i) {
-        const std::uint16_t v = cur(i, y);
-        if (v != 0 && v < rl) rl = v;
-      }
-      for (int i = end + 1; i < cur.width && i <= end + p.edge_search_px; ++i) {
-        const std::uint16_t v = cur(i, y);
-        if (v > rr) rr = v;
-      }
-      const float zl = float(rl) / p.depth_scale;
-      const float zr = float(rr) / p.depth_scale;
-      const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
-      const float diff = float(len) - width;
-      shadow = width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
+    bool shadow = run_is_shadow(cur, x, end, y, p);
+    if (p.vertical_vote && x > 0 && end < cur.width) {
+      // Own test +-1 plus the rows above and below (row_vote); a tie keeps the own test.
+      const int score = (shadow ? 1 : -1) + row_vote(cur, x, end, y - 1, p) +
+                        row_vote(cur, x, end, y + 1, p);
+      shadow = score > 0 || (score == 0 && shadow);
     }
 
     float value = 0.f;
