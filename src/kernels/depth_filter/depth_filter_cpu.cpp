@@ -214,11 +214,13 @@ __attribute__((target("avx2"))) unsigned msda_filter8(const kernels::MsdaFilter&
   const __m256 per_unit = _mm256_set1_ps(float(kernels::kGaussPerUnit));
   const __m256 half = _mm256_set1_ps(0.5f);
   const __m256 last = _mm256_set1_ps(float(kernels::kGaussSize - 1));
-  const __m256i zero = _mm256_setzero_si256(), ones = _mm256_set1_epi32(-1);
+  const __m256i zero = _mm256_setzero_si256();
   __m256 sum = _mm256_setzero_ps(), wsum = _mm256_setzero_ps();
   const kernels::Tap* t = P.taps + P.tap_begin[eff];
   const float* fe0 = P.fe + feb[0];
   const std::uint16_t* base = pad + std::ptrdiff_t(y) * pstride + x;
+  const int centre = P.tap_centre[eff];
+  const __m256 self_drop = _mm256_castsi256_ps(_mm256_cmpeq_epi32(vskip, _mm256_set1_epi32(centre)));
   for (int i = 0; i < nt; ++i) {
     const kernels::Tap tp = t[i];
     const __m128i raw = _mm_loadu_si128(
@@ -236,12 +238,11 @@ __attribute__((target("avx2"))) unsigned msda_filter8(const kernels::MsdaFilter&
         same_fe ? _mm256_set1_ps(fe0[i])
                 : _mm256_i32gather_ps(P.fe, _mm256_add_epi32(vfeb, _mm256_set1_epi32(i)), 4);
     // taps outside the image read the zero padding: dq == 0 drops them as pixel() skips them
-    // (adding val * 0 leaves the sums bitwise unchanged)
-    const __m256i keep = _mm256_andnot_si256(
-        _mm256_or_si256(_mm256_cmpeq_epi32(dqi, zero),
-                        _mm256_cmpeq_epi32(vskip, _mm256_set1_epi32(i))),
-        ones);
-    const __m256 w = _mm256_and_ps(_mm256_mul_ps(gw, few), _mm256_castsi256_ps(keep));
+    // (adding val * 0 leaves the sums bitwise unchanged); the centre tap also drops the lanes
+    // whose pixel excludes itself (skip == the centre's index)
+    __m256 drop = _mm256_castsi256_ps(_mm256_cmpeq_epi32(dqi, zero));
+    if (i == centre) drop = _mm256_or_ps(drop, self_drop);
+    const __m256 w = _mm256_andnot_ps(drop, _mm256_mul_ps(gw, few));
     sum = _mm256_add_ps(sum, _mm256_mul_ps(val, w));
     wsum = _mm256_add_ps(wsum, w);
   }
