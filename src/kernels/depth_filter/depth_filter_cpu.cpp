@@ -74,13 +74,17 @@ void integral(int w, int h, ImageView<T> I, const F& value) {
       last[x].add(off[x]);
     }
   }
-#pragma omp parallel for schedule(static, 1) num_threads(blocks)
-  for (int b = 1; b < blocks; ++b) {
+  // integral rows y_begin(1)+1 .. h; row r belongs to the block of image row r-1; the blocks'
+  // last rows are done. All threads share these rows (block 0 needs none).
+  const int r0 = y_begin(1) + 1;
+#pragma omp parallel for schedule(static)
+  for (int r = r0; r <= h; ++r) {
+    int b = 1;
+    while (y_begin(b + 1) < r) ++b;  // r in (y_begin(b), y_begin(b + 1)]
+    if (r == y_begin(b + 1)) continue;
     const T* off = offsets.data() + std::size_t(b) * (w + 1);
-    for (int y = y_begin(b) + 1; y < y_begin(b + 1); ++y) {
-      T* row = I.row(y);
-      for (int x = 0; x <= w; ++x) row[x].add(off[x]);
-    }
+    T* row = I.row(r);
+    for (int x = 0; x <= w; ++x) row[x].add(off[x]);
   }
 }
 
