@@ -27,7 +27,13 @@ struct GmmOptions {
 // measured effect.
 struct ColorShadowOptions {
   bool enabled = true;    // ours (measured, README.md); false = the thesis' colour mask
-  float beta_lo = 0.4f;   // (0, beta_hi) darkest brightness ratio still taken as shadow
+  // (0, beta_hi) darkest brightness ratio still taken as shadow. 0.4 (Horprasert-style) protects
+  // dark clothing from the ungated test; with the depth gate, clothing in front of the wall is
+  // excluded by its depth, and the strong cast shadows of a scene with little ambient light
+  // (actor-4: ratio ~0.1) and the shadows of a dimmed scene (actor-5) are darker than 0.4, so
+  // the default is 0.05 (measured, README.md); the chroma test still rejects pixels too dark to
+  // have a reliable chromaticity.
+  float beta_lo = 0.05f;
   float beta_hi = 0.95f;  // (beta_lo, 1] a shadow is at least this much darker
   float chroma = 0.1f;    // (0, 1) max colour distortion relative to the shadowed background
   // Ours: the test applies only where the depth mask says background and the depth there is

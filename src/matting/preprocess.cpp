@@ -15,6 +15,8 @@ void PreprocessOptions::validate() const {
     throw UsageError("preprocess: fill_pixels must be in 3..16");
   if (edge_search_px < 0 || edge_search_px > 8)
     throw UsageError("preprocess: edge_search_px must be in 0..8");
+  if (split_margin_px < -1 || split_margin_px > 16)
+    throw UsageError("preprocess: split_margin_px must be in -1..16");
   if (!(temporal_sigma > 0.f)) throw UsageError("preprocess: temporal_sigma must be > 0");
   if (bilateral_radius < 0 || bilateral_radius > kMaxBilateralRadius)
     throw UsageError("preprocess: bilateral_radius must be in 0..4");
@@ -50,6 +52,7 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.fill_pixels = opt_.fill_pixels;
   p.edge_search_px = opt_.edge_search_px;
   p.vertical_vote = opt_.vertical_vote ? 1 : 0;
+  p.split_margin_px = opt_.split_margin_px;
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
   return p;
 }

@@ -22,6 +22,9 @@ struct PreprocessOptions {
   // Ours: the NMD runs of the rows above and below vote on a run's class (see nmd_impl.h,
   // row_vote); false = Yu's per-scanline decision.
   bool vertical_vote = true;
+  // Ours: >= 0: of a shadow run only the rightmost round(width + margin) px are shadow, the
+  // rest (the occluder's own edge NMD) noise; -1 = off (the whole run has one class).
+  int split_margin_px = -1;
   float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
   bool temporal = true;              // false: frame t alone (no latency, no temporal average)
   int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral

@@ -52,6 +52,7 @@ TEST_P(ColorShadowTest, DarkerSameChromaIsShadowOtherColoursStayForeground) {
     BackgroundModelOptions o;
     o.color_shadow.enabled = enabled;
     o.color_shadow.depth_gate = false;  // the Horprasert rule alone (the gate: next test)
+    o.color_shadow.beta_lo = 0.4f;      // so that one patch is darker than the lower bound
     BackgroundModel model(o);
     Image<std::uint8_t> mc, md;
     for (int t = 0; t < 60; ++t) {

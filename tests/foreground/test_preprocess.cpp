@@ -149,6 +149,26 @@ TEST_P(PreprocessTest, VerticalVoteGivesAnIsolatedRunItsNeighboursClass) {
   }
 }
 
+// Split option: of a shadow run longer than the model, only the rightmost round(width + margin)
+// pixels stay shadow (the left ones: the occluder's own edge NMD, noise).
+TEST_P(PreprocessTest, SplitMarginKeepsTheRightmostModelWidthAsShadow) {
+  test::BoxScene s;
+  s.z_box = 2.5f;  // 2.9 px shadow
+  Frame f = s.frame(0, true);
+  const int x1 = s.box_x1, y = 60;
+  for (int x = x1 - 3; x < x1; ++x) f.depth(x, y) = 0;  // run of 3 + 3 px: |6 - 2.9| < 7
+  for (int margin : {-1, 0, 1}) {
+    PreprocessOptions opt;
+    opt.split_margin_px = margin;
+    opt.vertical_vote = false;
+    const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, geometry(s), device());
+    const int keep = margin < 0 ? 6 : int(std::lround(s.shadow_width() + margin));
+    for (int x = x1 - 3; x < x1 + 3; ++x)
+      EXPECT_EQ(o.cls(x, y), x >= x1 + 3 - keep ? kClassShadow : kClassNoise)
+          << "margin " << margin << " x " << x;
+  }
+}
+
 TEST_P(PreprocessTest, EdgeSearchFindsNoOccluderOnAFlatWall) {
   test::BoxScene s;
   s.shadow = false;

@@ -75,6 +75,7 @@ struct ShadowParams {
   int fill_pixels;      // N valid pixels right of the run for the trimmed mean (8)
   int edge_search_px;   // z_left / z_right: nearest / farthest valid depth this far beyond the run
   int vertical_vote;    // 1: the rows above and below vote on a run's class (nmd_impl.h), 0: off
+  int split_margin_px;  // >= 0: only the rightmost round(width + margin) px are shadow; < 0: off
   float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
 };
 

@@ -52,7 +52,7 @@ T3D_HD inline std::uint16_t round_depth(float v) {
 // theoretical width fb (1/z_left - 1/z_right) >= min_width_px. A run touching either image
 // border is noise.
 T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int end, int y,
-                                 const ShadowParams& p) {
+                                 const ShadowParams& p, float* width_out = nullptr) {
   if (x <= 0 || end >= cur.width) return false;
   const int len = end - x;
   // z_left is the occluder's depth, z_right the shadowed background's (Yu et al.). Yu reads
@@ -74,6 +74,7 @@ T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int 
   const float zl = float(rl) / p.depth_scale;
   const float zr = float(rr) / p.depth_scale;
   const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
+  if (width_out) *width_out = width;
   const float diff = float(len) - width;
   return width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
 }
@@ -119,7 +120,9 @@ struct NmdRuns {
     while (end < cur.width && cur(end, y) == 0) ++end;
     const int q0 = end - 1;
 
-    bool shadow = run_is_shadow(cur, x, end, y, p);
+    float width = 0.f;
+    bool shadow = run_is_shadow(cur, x, end, y, p, &width);
+    const bool own = shadow;
     if (p.vertical_vote && x > 0 && end < cur.width) {
       // Own test +-1 plus the rows above and below (row_vote); a tie keeps the own test.
       const int score = (shadow ? 1 : -1) + row_vote(cur, x, end, y - 1, p) +
@@ -152,9 +155,19 @@ struct NmdRuns {
     }
     const std::uint16_t out = round_depth(value);
     const std::uint8_t c = shadow ? kClassShadow : kClassNoise;
+    // Split (ours, p.split_margin_px >= 0): the occluder's own NMD edge pixels (grazing angle,
+    // dropouts) join the shadow on its left, so of a run that passed its own test only the
+    // rightmost round(width + margin) pixels are shadow; the rest are noise (provisionally the
+    // occluder's depth left of the run, then the joint bilateral).
+    int first_shadow = x;
+    if (shadow && own && p.split_margin_px >= 0) {
+      const int keep = int(width + float(p.split_margin_px) + 0.5f);
+      if (end - keep > x) first_shadow = end - keep;
+    }
     for (int i = x; i < end; ++i) {
-      filled(i, y) = out;
-      cls(i, y) = c;
+      const bool split = i < first_shadow;
+      filled(i, y) = split ? cur(x - 1, y) : out;
+      cls(i, y) = split ? std::uint8_t(kClassNoise) : c;
     }
   }
 };
