@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -301,6 +302,12 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     for (const auto& m : names)
       for (const auto& k : keys) sum[m][k] += r["methods"][m][k].get<double>();
     metrics["sequences"][s.name] = r;
+    std::fprintf(stderr, "reproduce matte: %s done (%.0f s); dtSSD / closed-form:", s.name.c_str(),
+                 std::chrono::duration<double>(Clock::now() - t_start).count());
+    for (const auto& m : names)
+      std::fprintf(stderr, " %s %.3f", m.c_str(),
+                   r["methods"][m]["dtssd"].get<double>() / r["methods"]["closed-form"]["dtssd"].get<double>());
+    std::fprintf(stderr, "\n");
   }
   json mean = json::object();
   for (const auto& m : names)

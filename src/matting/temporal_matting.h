@@ -28,6 +28,17 @@
 // (L3D + lambda D) alpha = lambda beta is solved per block (Jacobi-PCG, both backends), blocks
 // independently and in parallel; the current frame's alpha inside the block is kept.
 // First/last frame of a sequence: the missing neighbour is the current frame replicated.
+// How the unknowns of the neighbouring frames enter the current frame (band_union; the thesis
+// leaves it open). The trimaps of stages 1-3 flicker: pixels at the band's edges switch between
+// known and unknown from frame to frame, and a known label is a hard (lambda) constraint, so on
+// its own trimap every method switches such a pixel between the label and a solved alpha (the
+// trimap oracle's dtSSD, a floor for any method on those trimaps, is 0.71x closed-form's on
+// composite-gt01). Default (kBandUnionCurrent): a pixel of the current frame is unknown when it is
+// unknown in the previous or next frame too (partition, windows and constraints use this union;
+// it is solved wherever the band passes near it, and the temporal links and the previous-alpha
+// pull smooth it); the neighbours keep their own trimaps. kBandUnionAll widens the neighbours'
+// bands the same way; kBandUnionOff keeps each frame's own trimap (the literal reading, for the
+// ablation). Measured over actor-1..7 and the composites: src/matting/README.md.
 // Beyond the thesis (previous_alpha_weight, default 3, 0 = the thesis' method): the colour-line
 // windows explain colour noise as alpha change in every frame (noise along F - B is a valid
 // blend), so the KNN links alone do not average the noise over time (measured: dtSSD equal to
