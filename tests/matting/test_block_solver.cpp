@@ -60,6 +60,7 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   o.max_iter = 5000;
   o.tol = 1e-13;
   o.feature_blur = false;  // the oracle below builds its windows on the raw colours
+  o.band_union = kBandUnionOff;  // the oracle's plan is built from each frame's own trimap
   TemporalMatting tm(o);
   Image<Rgb8> c[3];
   Image<std::uint8_t> t[3];
