@@ -33,3 +33,5 @@ target_link_libraries(tele3d_host_bench PRIVATE tele3d_depth ${OpenCV_LIBS} benc
 # The GPU soak (src/matting/soak.h): light layers only, runs on the bare GPU machine.
 add_executable(tele3d_soak soak_main.cpp)
 target_link_libraries(tele3d_soak PRIVATE tele3d_matting tele3d_datasets CLI11::CLI11)
+# Smoke test: every benchmark case once (catches a case that throws; no timing is checked).
+add_test(NAME bench_smoke COMMAND tele3d_bench --benchmark_min_time=0.000001 --benchmark_repetitions=1)

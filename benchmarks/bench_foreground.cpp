@@ -63,16 +63,18 @@ void stage(benchmark::State& state, Device d, int which) {
   const DepthToDisparity disp{580.f * 0.075f * 8.f * 1000.f};
   Image<std::uint16_t> filled;
   Image<std::uint8_t> cls, mc, md, mask, trimap;
+  // The depth-gated colour shadow test reads the NMD classes: all valid while learning.
+  const Image<std::uint8_t> all_valid = Image<std::uint8_t>(kW, kH, std::uint8_t(0)).to(d);
   for (int t = 0; t < 30; ++t) {  // learn a background first
     const Frame f = to(scene(t, false), d);
-    bg.process(f.color, f.depth, disp, mc, md);
+    bg.process(f.color, f.depth, disp, mc, md, &all_valid);
   }
   pre.process(&a, b, &c, g, filled, cls);
-  bg.process(b.color, filled, disp, mc, md);
+  bg.process(b.color, filled, disp, mc, md, &cls);
   synchronize(d);
   for (auto _ : state) {
     if (which == 0) pre.process(&a, b, &c, g, filled, cls);
-    if (which == 1) bg.process(b.color, filled, disp, mc, md);
+    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls);
     if (which == 2) tri.process(mc, md, mask, trimap);
     synchronize(d);
   }
