@@ -15,3 +15,4 @@ target_sources(tele3d_eval PRIVATE matte_metrics.cpp)  # matting
 target_sources(tele3d_eval PRIVATE matte_methods.cpp matte_eval.cpp)  # matting2: eval matte
 target_sources(tele3d_eval PRIVATE matte_reproduce.cpp)  # matting3: reproduce matte
 target_sources(tele3d_eval PRIVATE synthetic_io.cpp demo_report.cpp)  # lead: tele3d demo
+target_sources(tele3d_eval PRIVATE gpu_results.cpp)  # lead: recorded GPU runs, oldest first

@@ -15,6 +15,7 @@
 #include "depth/msda.h"
 #include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
+#include "eval/gpu_results.h"
 #include "eval/report.h"
 #include "io/environment.h"
 #include "io/output_dir.h"
@@ -218,13 +219,7 @@ std::string tum_plane_role(const json& r) {
 // --benchmark_format=json) or a timing.json written by this command on a CUDA machine.
 json load_gpu_results(const fs::path& dir) {
   json found = {{"files", json::array()}, {"entries", json::array()}};
-  std::error_code ec;
-  if (dir.empty() || !fs::is_directory(dir, ec)) return found;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& p : files) {
+  for (const auto& p : gpu_result_files(dir)) {  // oldest first: the newest run's context wins
     std::ifstream f(p);
     json j = json::parse(f, nullptr, false);
     if (j.is_discarded()) continue;
@@ -251,7 +246,9 @@ json load_gpu_results(const fs::path& dir) {
 
 json gpu_entry(const json& gpu, const std::string& bench_name) {
   const std::string want = bench_name + "/cuda";
-  for (const auto& e : gpu["entries"]) {
+  const json& all = gpu["entries"];
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {  // the newest run's figure
+    const json& e = *it;
     const std::string n = e["name"].get<std::string>();
     // "<name>/cuda", optionally followed by Google Benchmark's suffixes ("/real_time", ...)
     if (n == want || n.rfind(want + "/", 0) == 0) return e["ms"];

@@ -18,6 +18,7 @@
 
 #include "datasets/generator.h"
 #include "eval/matte_eval.h"
+#include "eval/gpu_results.h"
 #include "eval/matte_methods.h"
 #include "eval/report.h"
 #include "eval/synthetic_io.h"
@@ -242,16 +243,17 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
 
 // Google Benchmark JSONs (tele3d_bench --benchmark_format=json): entry name -> ms, */cuda only.
 json gpu_entries(const fs::path& dir) {
-  json found = {{"files", json::array()}, {"ms", json::object()}};
-  std::error_code ec;
-  if (dir.empty() || !fs::is_directory(dir, ec)) return found;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.path().extension() != ".json") continue;
-    std::ifstream f(e.path());
+  json found = {{"files", json::array()}, {"ms", json::object()}, {"commit", json::object()}};
+  for (const fs::path& path : gpu_result_files(dir)) {  // oldest first: newer figures override
+    std::ifstream f(path);
     json j = json::parse(f, nullptr, false);
     if (j.is_discarded() || !j.contains("benchmarks") || !j["benchmarks"].is_array()) continue;
-    found["files"].push_back(e.path().filename().string());
+    found["files"].push_back(path.filename().string());
     if (j.contains("context")) found["context"] = j["context"];
+    const std::string run = j.contains("context") && j["context"].is_object()
+                                ? j["context"].value("gpu", std::string("?")) + ", commit " +
+                                      j["context"].value("tele3d_commit", std::string("?"))
+                                : path.filename().string();
     for (const auto& b : j["benchmarks"]) {
       const std::string name = b.value("name", "");
       if (name.find("/cuda") == std::string::npos || !b.contains("real_time")) continue;
@@ -262,9 +264,20 @@ json gpu_entries(const fs::path& dir) {
       const std::string unit = b.value("time_unit", "ns");
       t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
       found["ms"][name.substr(0, name.find("/cuda"))] = t;
+      found["commit"][name.substr(0, name.find("/cuda"))] = run;
     }
   }
   return found;
+}
+
+// "CUDA: <stage> from <card, commit>" lines for Table 4.1 (the runs may differ per stage).
+std::string cuda_sources(const json& stages) {
+  std::ostringstream s;
+  s << "\nCUDA columns (recorded GPU runs in results/gpu, transfers counted as the thesis does):\n";
+  for (const json& r : stages)
+    s << "- " << r["stage"].get<std::string>() << ": "
+      << (r["cuda_run"].is_string() ? r["cuda_run"].get<std::string>() : std::string("not measured")) << "\n";
+  return s.str();
 }
 
 std::string fmt(double v, int prec = 3) {
@@ -409,7 +422,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     const bool have = gpu["ms"].contains(r.bench);
     const double g = have ? gpu["ms"][r.bench].get<double>() : std::numeric_limits<double>::quiet_NaN();
     if (i > 0) cpu_online += r.cpu_ms, gpu_online += have ? g : 0, gpu_all &= have;
-    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", r.cpu_ms}, {"cuda_ms", have ? json(g) : json(nullptr)}});
+    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", r.cpu_ms}, {"cuda_ms", have ? json(g) : json(nullptr)},
+                               {"cuda_run", have ? gpu["commit"][r.bench] : json(nullptr)}});
     t41 << "| " << r.name << " | " << fmt(r.cpu_ms, 4) << " | " << fmt(1000.0 / r.cpu_ms, 4) << " | "
         << (have ? fmt(g, 4) : "not measured on this machine") << " | "
         << (have ? fmt(1000.0 / g, 4) : "-") << " |\n";
@@ -425,7 +439,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
       << "CPU: measured in this run on " << specs.front().name << " (" << st.frames
       << " frames through stages 1-3, " << ours.matted << " matted), "
       << io::environment_json().value("cpu", std::string("this machine")) << ".\n\n"
-      << t41.str();
+      << t41.str() << cuda_sources(table["stages"]);
 
   // Fig. 4.7: input and composites over a new background (F estimate) for the last frames of
   // each evaluated sequence's first figure run (actor-1 here: three frames).
