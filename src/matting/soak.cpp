@@ -54,12 +54,20 @@ SoakSummary summarize_soak(const std::vector<SoakWindow>& windows_, double warmu
   SoakSummary s;
   if (windows_.empty()) return s;
   const int frames = windows_.back().end_frame;
+  // A last window shorter than the others holds the pipeline's flush and is measured after its
+  // buffers are freed: it is left out of the statistics (kept in the JSON rows).
+  std::size_t n = windows_.size();
+  if (n >= 3) {
+    const int last_len = windows_[n - 1].end_frame - windows_[n - 2].end_frame;
+    const int prev_len = windows_[n - 2].end_frame - windows_[n - 3].end_frame;
+    if (last_len < prev_len) --n;
+  }
   s.warmup_frames = std::max(int(warmup_fraction * frames), min_warm_frames);
   std::size_t w0 = 0;
-  while (w0 + 1 < windows_.size() && windows_[w0].end_frame <= s.warmup_frames) ++w0;
+  while (w0 + 1 < n && windows_[w0].end_frame <= s.warmup_frames) ++w0;
   std::vector<double> x, y;
   s.rss_min = 1e300;
-  for (std::size_t w = w0; w < windows_.size(); ++w) {
+  for (std::size_t w = w0; w < n; ++w) {
     x.push_back(windows_[w].end_frame);
     y.push_back(windows_[w].ms_per_frame);
     s.ms_per_frame_mean += windows_[w].ms_per_frame;
@@ -68,13 +76,13 @@ SoakSummary summarize_soak(const std::vector<SoakWindow>& windows_, double warmu
   }
   s.ms_per_frame_mean /= double(y.size());
   s.rss_warm = windows_[w0].rss_mib;
-  s.rss_end = windows_.back().rss_mib;
+  s.rss_end = windows_[n - 1].rss_mib;
   s.rss_growth = (s.rss_end - s.rss_warm) / s.rss_warm;
   // Peaks of the two halves: the allocator gives memory back between frames, so single samples
   // swing with the content.
   double peak1 = 0, peak2 = 0;
-  const std::size_t mid = w0 + (windows_.size() - w0) / 2;
-  for (std::size_t w = w0; w < windows_.size(); ++w) {
+  const std::size_t mid = w0 + (n - w0) / 2;
+  for (std::size_t w = w0; w < n; ++w) {
     double& p = w < mid ? peak1 : peak2;
     p = std::max(p, windows_[w].rss_mib);
   }

@@ -50,7 +50,8 @@ class SoakRecorder {
 };
 
 // Summary of recorded windows. Warm-up: the first max(warmup_fraction * frames, min_warm_frames)
-// frames (at least one window is kept).
+// frames (at least one window is kept). A last window shorter than the one before (the flush)
+// is not counted.
 SoakSummary summarize_soak(const std::vector<SoakWindow>& windows, double warmup_fraction,
                            int min_warm_frames);
 

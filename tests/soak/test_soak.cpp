@@ -42,3 +42,16 @@ TEST(Soak, FlatRunPassesTheChecks) {
   EXPECT_TRUE(j["checks"]["time_drift_below_5_percent"].get<bool>());
   EXPECT_FALSE(j["checks"]["every_frame_matted"].get<bool>());
 }
+
+TEST(Soak, ShortLastWindowOfTheFlushIsNotCounted) {
+  // Five full windows of 100 frames at 5 ms, RSS 100 MiB; the flush window (20 frames) reads
+  // 30 ms and 60 MiB (buffers freed).
+  std::vector<SoakWindow> w;
+  for (int k = 1; k <= 5; ++k) w.push_back({100 * k, 5.0, 100.0});
+  w.push_back({520, 30.0, 60.0});
+  const SoakSummary s = summarize_soak(w, 0.0, 0);
+  EXPECT_DOUBLE_EQ(s.ms_per_frame_mean, 5.0);
+  EXPECT_DOUBLE_EQ(s.drift, 0.0);
+  EXPECT_DOUBLE_EQ(s.rss_end, 100.0);
+  EXPECT_DOUBLE_EQ(s.rss_growth, 0.0);
+}
