@@ -38,7 +38,12 @@ if bench.exists():
     j = json.loads(bench.read_text())
     j.setdefault('context', {})['gpu'] = card
     j['context']['tele3d_commit'] = a.commit
-    (out / f'bench-{tag}.json').write_text(json.dumps(j, indent=1))
+    # Google Benchmark writes NaN for the spread of a constant counter: not JSON, so null.
+    nan_to_null = lambda v: None if isinstance(v, float) and v != v else v
+    for b in j.get('benchmarks', []):
+        for k in list(b):
+            b[k] = nan_to_null(b[k])
+    (out / f'bench-{tag}.json').write_text(json.dumps(j, indent=1, allow_nan=False))
     lines += ['| benchmark (median of 5) | real time ms |', '|---|---|']
     for b in j.get('benchmarks', []):
         if b.get('aggregate_name') == 'median':
