@@ -10,7 +10,7 @@ target_link_libraries(tele3d PRIVATE tele3d_eval)  # filtereval
 target_sources(tele3d PRIVATE cmd_info.cpp cmd_convert.cpp)  # io
 target_sources(tele3d PRIVATE cmd_synth.cpp)  # synth
 target_link_libraries(tele3d PRIVATE tele3d_datasets)  # synth
-target_sources(tele3d PRIVATE cmd_matte.cpp cmd_eval_masks.cpp)  # foreground
+target_sources(tele3d PRIVATE cmd_matte.cpp cmd_eval_masks.cpp foreground_cli.cpp)  # foreground
 target_sources(tele3d PRIVATE matte_alpha.cpp cmd_eval_matte.cpp)  # matting2: stage 4, eval matte
 target_sources(tele3d PRIVATE cmd_bench_soak.cpp cmd_reproduce_matte.cpp)  # matting3
 target_link_libraries(tele3d PRIVATE tele3d_matting tele3d_eval)  # foreground

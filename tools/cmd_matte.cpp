@@ -19,6 +19,7 @@
 #include "io/sequence_writer.h"
 #include "matting/foreground_pipeline.h"
 #include "matte_alpha.h"  // stage 4 (matting2)
+#include "foreground_cli.h"
 #include "progress.h"
 
 namespace {
@@ -28,12 +29,7 @@ struct MatteArgs {
   std::string in, out, stages = "trimap", method = "temporal", backend = "cpu";
   std::string fusion = "adaptive";
   int background_frames = -1;
-  int edge_search_px = matting::PreprocessOptions{}.edge_search_px;
-  bool vertical_vote = matting::PreprocessOptions{}.vertical_vote;
-  int erode_iterations = matting::TrimapOptions{}.erode_iterations;
-  int dilate_iterations = matting::TrimapOptions{}.dilate_iterations;
-  bool color_shadow = matting::ColorShadowOptions{}.enabled;
-  bool color_shadow_gate = matting::ColorShadowOptions{}.depth_gate;
+  matting::ForegroundOptions stage_opts;  // the stage options of foreground_cli.h
   bool force = false;
 };
 
@@ -42,18 +38,11 @@ void run_matte(const MatteArgs& a) {
     throw UsageError("--stages must be trimap or all");
   auto reader = io::open_sequence(a.in);
   const SequenceInfo& info = reader->info();
-  matting::ForegroundOptions fo;
+  tools::validate_stage_options(a.stage_opts);
+  matting::ForegroundOptions fo = a.stage_opts;
   fo.device = device_from_string(a.backend);
   fo.trimap.fusion = matting::fusion_from_string(a.fusion);
   fo.background_frames = a.background_frames;
-  fo.preprocess.edge_search_px = a.edge_search_px;
-  fo.preprocess.vertical_vote = a.vertical_vote;
-  fo.trimap.erode_iterations = a.erode_iterations;
-  fo.trimap.dilate_iterations = a.dilate_iterations;
-  fo.background.color_shadow.enabled = a.color_shadow;
-  fo.background.color_shadow.depth_gate = a.color_shadow_gate;
-  fo.preprocess.validate();
-  fo.trimap.validate();
   fo.time_stages = true;
   if (fo.background_frames < 0 && info.background_frames < 1)
     throw UsageError(info.path + " gives no background_frames; pass --background-frames");
@@ -104,10 +93,7 @@ void run_matte(const MatteArgs& a) {
                          {"background_frames", pipeline.background_frames()},
                          {"stages", a.stages},
                          {"fusion", a.fusion},
-                         {"edge_search_px", a.edge_search_px}, {"vertical_vote", a.vertical_vote},
-                         {"erode_iterations", a.erode_iterations},
-                         {"dilate_iterations", a.dilate_iterations},
-                         {"color_shadow", a.color_shadow}, {"color_shadow_gate", a.color_shadow_gate},
+                         {"stage_options", tools::stage_options_json(a.stage_opts)},
                          {"backend", a.backend},
                          {"latency_frames", matting::ForegroundPipeline::kLatencyFrames},
                          {"stages_ms", {{"upload", t.upload / n},
@@ -130,18 +116,7 @@ void setup_matte(CLI::App& sub) {
   sub.add_option("--fusion", a->fusion, "colour/depth mask fusion: adaptive | intersection | union");
   sub.add_option("--background-frames", a->background_frames,
                  "background-only leading frames (default: the sequence's)");
-  sub.add_option("--edge-search-px", a->edge_search_px,
-                 "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
-  sub.add_flag("--vertical-vote,!--no-vertical-vote", a->vertical_vote,
-               "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
-  sub.add_option("--erode-iterations", a->erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
-  sub.add_option("--dilate-iterations", a->dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
-  sub.add_flag("--color-shadow,!--no-color-shadow", a->color_shadow,
-               "colour mask: cast-shadow test (brightness ratio 0.4-0.95, same chromaticity); "
-               "--no-color-shadow: the thesis' colour mask");
-  sub.add_flag("--color-shadow-gate,!--no-color-shadow-gate", a->color_shadow_gate,
-               "colour shadow test only where the depth mask says background with measured or "
-               "shadow-filled depth (--no-color-shadow-gate: everywhere)");
+  tools::add_stage_options(sub, a->stage_opts);
   sub.add_flag("--force", a->force, "replace an existing output folder");
   sub.callback([a] { run_matte(*a); });
 }

@@ -41,7 +41,9 @@ TEST(FilterMethods, EveryMethodRunsAndKeepsSize) {
     f->process(in, out);
     ASSERT_EQ(out.depth.width(), 96) << name;
     EXPECT_EQ(out.depth_scale, 1000.f);
-    if (name != "none" && name != "rs-temporal") EXPECT_LT(rmse(out.depth), rmse(in.depth)) << name;
+    if (name != "none" && name != "rs-temporal") {
+      EXPECT_LT(rmse(out.depth), rmse(in.depth)) << name;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <string>
 
 #include "core/ground_truth.h"
 #include "datasets/generator.h"
@@ -18,28 +19,26 @@ struct PR {
   double r() const { return tp / (tp + fn); }
   double f() const { return 2 * p() * r() / (p() + r()); }
 };
-}  // namespace
 
-TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
+// Shadow detection with options `a` and `b` on frames 80, 95, 110 of `scene` (scanline rules,
+// no temporal filling), tallied against the ground-truth labels of the NMD pixels.
+void tally(const std::string& scene, matting::PreprocessOptions a, matting::PreprocessOptions b,
+           PR& pa, PR& pb) {
   synth::GenOptions g;
   g.frames = 120;
-  auto gen = synth::make_generator("actor-1", g);
+  auto gen = synth::make_generator(scene, g);
   const SequenceInfo& info = gen->info();
   const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale};
-  PR yu, ours;
+  a.temporal = b.temporal = false;
   for (int i : {80, 95, 110}) {
     synth::SynthFrame f;
     gen->render(i, f, {true, false, false});
     ASSERT_FALSE(f.gt.nmd_label.empty());
-    for (int search : {0, 2}) {
-      matting::PreprocessOptions o;
-      o.edge_search_px = search;
-      o.vertical_vote = false;  // the scanline rules (the vote: next test)
-      o.temporal = false;
+    for (int v = 0; v < 2; ++v) {
       Image<std::uint16_t> filled;
       Image<std::uint8_t> cls;
-      matting::Preprocessor(o).process(nullptr, f.frame, nullptr, geo, filled, cls);
-      PR& c = search ? ours : yu;
+      matting::Preprocessor(v ? b : a).process(nullptr, f.frame, nullptr, geo, filled, cls);
+      PR& c = v ? pb : pa;
       for (std::size_t k = 0; k < cls.size(); ++k) {
         if (f.frame.depth.data()[k] != 0) continue;
         const bool p = cls.data()[k] == kClassShadow, t = f.gt.nmd_label.data()[k] == kNmdShadow;
@@ -49,6 +48,16 @@ TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
       }
     }
   }
+}
+}  // namespace
+
+TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
+  matting::PreprocessOptions literal, search;
+  literal.edge_search_px = 0;
+  search.edge_search_px = 2;
+  literal.vertical_vote = search.vertical_vote = false;  // the scanline rules (the vote: next test)
+  PR yu, ours;
+  tally("actor-1", literal, search, yu, ours);
   std::cout << "Yu: P " << yu.p() << " R " << yu.r() << "; edge search 2: P " << ours.p() << " R "
             << ours.r() << "\n";
   ASSERT_GT(yu.tp + yu.fn, 1000) << "the frames must show projector shadows";
@@ -59,33 +68,11 @@ TEST(ShadowGroundTruth, EdgeSearchRaisesRecallAndFOnAnActorSequence) {
 // The vertical vote (rows above and below vote on a run's class) against the same labels, with
 // the default edge search: the F-measure of shadow detection must rise.
 TEST(ShadowGroundTruth, VerticalVoteRaisesFOnAnActorSequence) {
-  synth::GenOptions g;
-  g.frames = 120;
-  auto gen = synth::make_generator("actor-7", g);  // close to the camera: wide shadows
-  const SequenceInfo& info = gen->info();
-  const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale};
+  matting::PreprocessOptions no_vote, vote;
+  no_vote.vertical_vote = false;
+  vote.vertical_vote = true;
   PR off, on;
-  for (int i : {80, 95, 110}) {
-    synth::SynthFrame f;
-    gen->render(i, f, {true, false, false});
-    ASSERT_FALSE(f.gt.nmd_label.empty());
-    for (bool vote : {false, true}) {
-      matting::PreprocessOptions o;
-      o.vertical_vote = vote;
-      o.temporal = false;
-      Image<std::uint16_t> filled;
-      Image<std::uint8_t> cls;
-      matting::Preprocessor(o).process(nullptr, f.frame, nullptr, geo, filled, cls);
-      PR& c = vote ? on : off;
-      for (std::size_t k = 0; k < cls.size(); ++k) {
-        if (f.frame.depth.data()[k] != 0) continue;
-        const bool p = cls.data()[k] == kClassShadow, t = f.gt.nmd_label.data()[k] == kNmdShadow;
-        c.tp += p && t;
-        c.fp += p && !t;
-        c.fn += !p && t;
-      }
-    }
-  }
+  tally("actor-7", no_vote, vote, off, on);  // actor-7: close to the camera, wide shadows
   std::cout << "no vote: P " << off.p() << " R " << off.r() << "; vote: P " << on.p() << " R "
             << on.r() << "\n";
   ASSERT_GT(off.tp + off.fn, 1000) << "the frames must show projector shadows";

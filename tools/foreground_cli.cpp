@@ -1,0 +1,42 @@
+#include "foreground_cli.h"
+
+namespace t3d::tools {
+
+void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
+  app.add_option("--edge-search-px", fo.preprocess.edge_search_px,
+                 "shadow test: z_left/z_right searched this far beyond the run (0 = Yu's neighbours)");
+  app.add_flag("--vertical-vote,!--no-vertical-vote", fo.preprocess.vertical_vote,
+               "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
+  app.add_option("--split-margin-px", fo.preprocess.split_margin_px,
+                 "shadow runs: only the rightmost round(width + margin) px are shadow (-1: off)");
+  app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
+  app.add_option("--dilate-iterations", fo.trimap.dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
+  auto& cs = fo.background.color_shadow;
+  app.add_flag("--color-shadow,!--no-color-shadow", cs.enabled,
+               "colour mask: cast-shadow test (darker than the background, same chromaticity); "
+               "--no-color-shadow: the thesis' colour mask");
+  app.add_option("--color-shadow-beta-lo", cs.beta_lo, "colour shadow test: darkest brightness ratio taken as shadow");
+  app.add_flag("--color-shadow-gate,!--no-color-shadow-gate", cs.depth_gate,
+               "colour shadow test only where the depth mask says background with measured or "
+               "shadow-filled depth (--no-color-shadow-gate: everywhere)");
+}
+
+void validate_stage_options(const matting::ForegroundOptions& fo) {
+  fo.background.color_shadow.validate();
+  fo.preprocess.validate();
+  fo.trimap.validate();
+}
+
+nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
+  const auto& cs = fo.background.color_shadow;
+  return {{"edge_search_px", fo.preprocess.edge_search_px},
+          {"vertical_vote", fo.preprocess.vertical_vote},
+          {"split_margin_px", fo.preprocess.split_margin_px},
+          {"erode_iterations", fo.trimap.erode_iterations},
+          {"dilate_iterations", fo.trimap.dilate_iterations},
+          {"color_shadow", cs.enabled},
+          {"color_shadow_gate", cs.depth_gate},
+          {"color_shadow_beta_lo", cs.beta_lo}};
+}
+
+}  // namespace t3d::tools
