@@ -58,6 +58,10 @@ void temporal(benchmark::State& state, Device d) {
   state.counters["windows"] = double(tm.last_plan().windows.size());
   state.counters["vars"] = double(tm.last_plan().num_vars);
   state.counters["max_cg_iter"] = double(tm.stats().max_iterations);
+  // Where the time goes (last iteration): host plan, window building and CG (device time on CUDA).
+  state.counters["plan_ms"] = tm.last_plan_ms();
+  state.counters["windows_ms"] = tm.stats().windows_ms;
+  state.counters["cg_ms"] = tm.stats().cg_ms;
 }
 
 // The host part of a temporal matting frame: partition of the trimap and the block plan.

@@ -1,5 +1,6 @@
 #include "core/memory.h"
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -21,8 +22,22 @@ void* device_malloc(std::size_t bytes, Device d) {
   }
   require_device(d);
 #ifdef TELE3D_WITH_CUDA
+  // Stream-ordered allocation from the device's default pool, kept (not returned to the driver)
+  // between frames: the per-frame temporaries of every stage cost no cudaMalloc, and freeing one
+  // does not synchronise the device as cudaFree does. All work runs on the legacy default stream,
+  // so a buffer freed there is reused only after the kernels that read it.
+  static const bool pool_kept = [] {
+    int dev = 0;
+    cudaMemPool_t pool;
+    T3D_CUDA_CHECK(cudaGetDevice(&dev));
+    T3D_CUDA_CHECK(cudaDeviceGetDefaultMemPool(&pool, dev));
+    std::uint64_t keep = UINT64_MAX;
+    T3D_CUDA_CHECK(cudaMemPoolSetAttribute(pool, cudaMemPoolAttrReleaseThreshold, &keep));
+    return true;
+  }();
+  (void)pool_kept;
   void* p = nullptr;
-  T3D_CUDA_CHECK(cudaMalloc(&p, bytes));
+  T3D_CUDA_CHECK(cudaMallocAsync(&p, bytes, cudaStreamLegacy));
   return p;
 #else
   return nullptr;
@@ -36,7 +51,7 @@ void device_free(void* p, Device d) noexcept {
     return;
   }
 #ifdef TELE3D_WITH_CUDA
-  cudaFree(p);
+  cudaFreeAsync(p, cudaStreamLegacy);
 #endif
 }
 

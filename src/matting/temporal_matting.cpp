@@ -1,5 +1,6 @@
 #include "matting/temporal_matting.h"
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
         f.trimap->height() != H)
       throw std::invalid_argument("temporal matting: frames and trimaps must all be " +
                                   std::to_string(W) + "x" + std::to_string(H));
+  const auto t_plan = std::chrono::steady_clock::now();
   // Host copies of the trimaps for the partition and the window lists (one small download per
   // frame on CUDA; the solve itself stays on the device).
   Image<std::uint8_t> tri_host[3];
@@ -88,6 +90,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   po.knn_windows = true;
   po.host_windows = device == Device::CPU;  // CUDA builds the windows on the device
   plan_ = build_block_plan(rects, tv, 3, po);
+  plan_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_plan).count();
 
   Image<Rgb8> col_d[3];
   Image<std::uint8_t> tri_d[3];

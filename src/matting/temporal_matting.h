@@ -111,6 +111,8 @@ class TemporalMatting {
 
   const BlockSolveStats& stats() const { return solver_->stats(); }
   const BlockPlan& last_plan() const { return plan_; }
+  // Wall-clock ms of the last call's host part: trimap download, band union, partition and plan.
+  double last_plan_ms() const { return plan_ms_; }
   std::vector<double> last_solution() const { return solver_->last_solution(); }
 
  private:
@@ -118,6 +120,7 @@ class TemporalMatting {
   std::unique_ptr<BlockMattingSolver> solver_;
   BlockPlan plan_;
   Image<float> last_alpha_;  // the previous call's result (on its device)
+  double plan_ms_ = 0;
 };
 
 }  // namespace t3d

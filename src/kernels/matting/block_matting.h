@@ -28,6 +28,10 @@ struct BlockPlan {
 struct BlockSolveStats {
   int max_iterations = 0;     // most CG iterations used by one block
   double max_rel_residual = 0;
+  // Time of the last solve's two parts, ms: building the windows (KNN search, coefficients) and
+  // the CG of all blocks. CUDA: device time between events; CPU: wall clock.
+  double windows_ms = 0;
+  double cg_ms = 0;
 };
 
 class BlockMattingSolver {

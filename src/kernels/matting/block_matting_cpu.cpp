@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/parallel_for_cpu.h"
 #include "kernels/matting/block_matting.h"
@@ -25,13 +23,7 @@ void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) 
 
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
-  auto T0 = std::chrono::steady_clock::now();
-  auto lap = [&](const char* what) {
-    static const bool on = std::getenv("T3D_MATTING_PROFILE") != nullptr;
-    const auto now = std::chrono::steady_clock::now();
-    if (on) std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - T0).count());
-    T0 = now;
-  };
+  const auto t_start = std::chrono::steady_clock::now();
   const int nw = int(plan.windows.size());
   std::vector<int> idx(std::size_t(nw) * kWin);
   std::vector<double> prior(std::size_t(nw) * 2);
@@ -61,7 +53,6 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     knn_rect(params, nullptr, W, H, x, y, x0, x1, y0, y1);
     knn_search(frames, params, t, x, y, x0, x1, y0, y1, hits[i]);
   }
-  lap("knn");
   // Coefficients once per distinct window: a 3x3 window of frame t at (x, y), or a KNN window
   // with the image-wide neighbours, is the same in every block whose rectangle holds it; only
   // its variable indices differ. (KNN windows cut by their block keep their own coefficients.)
@@ -108,7 +99,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin], nullptr,
                  &prior[std::size_t(w) * 2], cached_of(wd));
   }
-  lap("windows");
+  const auto t_windows = std::chrono::steady_clock::now();
   x.assign(plan.num_vars, 0.0);
   std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
       p(plan.num_vars), ap(plan.num_vars), dinv(plan.num_vars);
@@ -171,8 +162,9 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     max_res = std::max(max_res, st.relative_residual());
     write_block_alpha(blk, frames, x.data(), alpha);
   }
-  lap("cg");
-  if (std::getenv("T3D_MATTING_PROFILE")) std::fprintf(stderr, "windows %d distinct %d knn %d vars %d blocks %d maxit %d\n", nw, ns, nk, plan.num_vars, nb, max_it);
+  const auto t_end = std::chrono::steady_clock::now();
+  stats.windows_ms = std::chrono::duration<double, std::milli>(t_windows - t_start).count();
+  stats.cg_ms = std::chrono::duration<double, std::milli>(t_end - t_windows).count();
   stats.max_iterations = max_it;
   stats.max_rel_residual = max_res;
 }

@@ -195,7 +195,11 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
   if (nb == 0) return;
+  cudaEvent_t ev[3];
+  for (cudaEvent_t& e : ev) T3D_CUDA_CHECK(cudaEventCreate(&e));
+  T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
   build_block_windows(plan, frames, params, ws);
+  T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
   int max_n = 0;
   for (const BlockDesc& b : plan.blocks) max_n = std::max(max_n, frames.count * b.ew * b.eh);
   ws.vecs.reserve(nv * 8);
@@ -208,8 +212,15 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   T3D_CUDA_CHECK(cudaFuncSetAttribute(cg_kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
   cg_kernel<<<nb, kThreads, smem>>>(ws.blocks.ptr, frames, params, wd, v, alpha, ws.residuals.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
+  T3D_CUDA_CHECK(cudaEventRecord(ev[2]));
   std::vector<double> st(std::size_t(nb) * 2);
   T3D_CUDA_CHECK(cudaMemcpy(st.data(), ws.residuals.ptr, st.size() * sizeof(double), cudaMemcpyDeviceToHost));
+  float ms[2];
+  T3D_CUDA_CHECK(cudaEventElapsedTime(&ms[0], ev[0], ev[1]));
+  T3D_CUDA_CHECK(cudaEventElapsedTime(&ms[1], ev[1], ev[2]));
+  for (cudaEvent_t e : ev) T3D_CUDA_CHECK(cudaEventDestroy(e));
+  stats.windows_ms = ms[0];
+  stats.cg_ms = ms[1];
   stats.max_iterations = 0;
   stats.max_rel_residual = 0;
   for (int b = 0; b < nb; ++b) {
