@@ -43,7 +43,8 @@ void closed_form_blocks(benchmark::State& state, Device d) {
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
 }
 
-void temporal(benchmark::State& state, Device d) {
+// Temporal matting per frame; `launch`: the CUDA CG's launch shape (the sweep sets it).
+void temporal(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}) {
   const Scene h = make_scene();
   Image<Rgb8> c[3];
   Image<std::uint8_t> t[3];
@@ -52,6 +53,7 @@ void temporal(benchmark::State& state, Device d) {
     t[i] = h.trimap[i].to(d);
   }
   TemporalMatting tm;
+  tm.set_cuda_launch(launch);
   for (auto _ : state) benchmark::DoNotOptimize(tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, d));
   // Size of the work, to read the time against (the slowest block's CG sets the GPU time).
   state.counters["blocks"] = double(tm.last_plan().blocks.size());
@@ -84,7 +86,16 @@ void closed_form_global(benchmark::State& state) {
 
 T3D_BENCH_REGISTER(matting)() {
   bench::register_on_devices("matting/closed_form_blocks_640x480", closed_form_blocks);
-  bench::register_on_devices("matting/temporal_640x480", temporal);
+  bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
+  if (cuda_available())
+    benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
+                                 [](benchmark::State& s) {
+                                   temporal(s, Device::CUDA, {int(s.range(0)), int(s.range(1))});
+                                 })
+        ->ArgsProduct({{128, 256, 512}, {2048, 3072, 4608, 6144}})
+        ->ArgNames({"threads", "shared_vars"})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", temporal_plan)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();

@@ -40,7 +40,9 @@ TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
 }
 
 void TemporalMatting::reset() {
+  const CudaCgLaunch launch = solver_->cuda_launch();
   solver_ = std::make_unique<BlockMattingSolver>();
+  solver_->set_cuda_launch(launch);
   plan_ = {};
   last_alpha_ = {};
 }

@@ -110,6 +110,7 @@ class TemporalMatting {
   void reset();
 
   const BlockSolveStats& stats() const { return solver_->stats(); }
+  void set_cuda_launch(const CudaCgLaunch& launch) { solver_->set_cuda_launch(launch); }
   const BlockPlan& last_plan() const { return plan_; }
   // Wall-clock ms of the last call's host part: trimap download, band union, partition and plan.
   double last_plan_ms() const { return plan_ms_; }

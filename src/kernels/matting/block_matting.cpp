@@ -54,8 +54,16 @@ void BlockMattingSolver::solve(const BlockPlan& plan, const kernels::matting::Fr
   }
 #ifdef TELE3D_WITH_CUDA
   if (!cuda_) cuda_ = cuda::make_workspace();
-  cuda::solve_blocks(plan, frames, params, alpha, *cuda_, stats_);
+  cuda::solve_blocks(plan, frames, params, alpha, *cuda_, stats_, launch_);
 #endif
+}
+
+void BlockMattingSolver::set_cuda_launch(const CudaCgLaunch& launch) {
+  if (launch.threads < 32 || launch.threads > 1024 || launch.threads % 32 != 0)
+    throw std::invalid_argument("BlockMattingSolver: CUDA CG threads must be a multiple of 32 in [32, 1024]");
+  if (launch.shared_vars < 0 || launch.shared_vars > 7168)
+    throw std::invalid_argument("BlockMattingSolver: shared_vars must be in [0, 7168]");
+  launch_ = launch;
 }
 
 std::vector<double> BlockMattingSolver::last_solution() const {

@@ -34,6 +34,15 @@ struct BlockSolveStats {
   double cg_ms = 0;
 };
 
+// Launch shape of the CUDA block CG (tuning; results do not depend on it beyond summation order).
+struct CudaCgLaunch {
+  int threads = 256;        // threads per image block, a multiple of 32 in [32, 1024]
+  // p and A p of a block live in shared memory up to this many variables (16 bytes each). 4608
+  // (72 KB) lets three blocks share a multiprocessor, so a 640x480 frame's ~280 blocks run in one
+  // wave on a 132-SM H100; larger blocks use global memory.
+  int shared_vars = 4608;
+};
+
 class BlockMattingSolver {
  public:
   BlockMattingSolver();
@@ -49,12 +58,15 @@ class BlockMattingSolver {
   // The solution of every variable of the last solve, copied to the host (tests).
   std::vector<double> last_solution() const;
   const BlockSolveStats& stats() const { return stats_; }
+  void set_cuda_launch(const CudaCgLaunch& launch);
+  const CudaCgLaunch& cuda_launch() const { return launch_; }
 
   struct CudaWorkspace;
 
  private:
   std::vector<double> host_x_;
   BlockSolveStats stats_;
+  CudaCgLaunch launch_;
   CudaWorkspace* cuda_ = nullptr;  // device buffers, kept between frames (CUDA builds)
   Device last_device_ = Device::CPU;
 };
@@ -80,7 +92,7 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,
-                  BlockMattingSolver::CudaWorkspace& ws, BlockSolveStats& stats);
+                  BlockMattingSolver::CudaWorkspace& ws, BlockSolveStats& stats, const CudaCgLaunch& launch);
 BlockMattingSolver::CudaWorkspace* make_workspace();
 void destroy_workspace(BlockMattingSolver::CudaWorkspace* ws);
 std::vector<double> workspace_solution(const BlockMattingSolver::CudaWorkspace& ws);

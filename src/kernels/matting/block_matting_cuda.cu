@@ -19,8 +19,6 @@ using namespace kernels::matting;
 
 namespace {
 
-constexpr int kThreads = 256;
-constexpr int kSharedVars = 6144;  // p and A p in shared memory up to this many variables (96 KB)
 
 // Sums v[0..N-1] over the thread block; every thread gets the totals. `red` holds 32 * N doubles.
 template <int N>
@@ -77,14 +75,17 @@ __device__ void window_products(const BlockDesc& blk, const WindowData& wd, cons
   }
 }
 
-__global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams params, WindowData wd,
-                          Vecs v, ImageView<float> alpha, double* stats) {
+// One thread block per image block; blocks are taken largest first (`order`) so that the big
+// systems do not end up in a last, nearly empty wave.
+__global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+                          WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
   extern __shared__ double smem[];
   __shared__ double red[3 * 32];
-  const BlockDesc blk = blocks[blockIdx.x];
+  const int bi = order[blockIdx.x];
+  const BlockDesc blk = blocks[bi];
   const int n = frames.count * blk.ew * blk.eh;
   const int o = blk.var_offset;
-  const bool in_shared = n <= kSharedVars;
+  const bool in_shared = n <= shared_vars;
   double* P = in_shared ? smem : v.p + o;
   double* AP = in_shared ? smem + n : v.ap + o;
   double *X = v.x + o, *D = v.d + o, *B = v.b + o, *R = v.r + o, *Z = v.z + o, *DI = v.dinv + o;
@@ -161,8 +162,8 @@ __global__ void cg_kernel(const BlockDesc* blocks, Frames frames, SolveParams pa
   }
   for (int k = threadIdx.x; k < blk.rw * blk.rh; k += blockDim.x) write_block_pixel(blk, frames, v.x, alpha, k);
   if (threadIdx.x == 0) {
-    stats[2 * blockIdx.x] = st.iter;
-    stats[2 * blockIdx.x + 1] = st.relative_residual();
+    stats[2 * bi] = st.iter;
+    stats[2 * bi + 1] = st.relative_residual();
   }
 }
 
@@ -190,7 +191,7 @@ std::vector<double> workspace_solution(const BlockMattingSolver::CudaWorkspace& 
 
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, BlockMattingSolver::CudaWorkspace& ws,
-                  BlockSolveStats& stats) {
+                  BlockSolveStats& stats, const CudaCgLaunch& launch) {
   const int nb = int(plan.blocks.size());
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
@@ -200,17 +201,25 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
   build_block_windows(plan, frames, params, ws);
   T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
-  int max_n = 0;
-  for (const BlockDesc& b : plan.blocks) max_n = std::max(max_n, frames.count * b.ew * b.eh);
+  std::vector<int> order(nb);
+  for (int b = 0; b < nb; ++b) order[b] = b;
+  auto size_of = [&](int b) { return plan.blocks[b].ew * plan.blocks[b].eh; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size_of(a) > size_of(b); });
+  ws.order.upload(order);
+  int max_shared = 0;  // the largest block that keeps p and A p in shared memory
+  for (const BlockDesc& b : plan.blocks)
+    if (frames.count * b.ew * b.eh <= launch.shared_vars)
+      max_shared = std::max(max_shared, frames.count * b.ew * b.eh);
   ws.vecs.reserve(nv * 8);
   ws.residuals.reserve(std::size_t(nb) * 2);
   double* base = ws.vecs.ptr;
   const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv,
                base + 4 * nv, base + 5 * nv, base + 6 * nv, base + 7 * nv};
   const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr};
-  const int smem = int(2 * std::min(max_n, kSharedVars) * sizeof(double));
+  const int smem = int(2 * max_shared * sizeof(double));
   T3D_CUDA_CHECK(cudaFuncSetAttribute(cg_kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
-  cg_kernel<<<nb, kThreads, smem>>>(ws.blocks.ptr, frames, params, wd, v, alpha, ws.residuals.ptr);
+  cg_kernel<<<nb, launch.threads, smem>>>(ws.blocks.ptr, ws.order.ptr, frames, params, wd, v, alpha,
+                                          ws.residuals.ptr, launch.shared_vars);
   T3D_CUDA_CHECK(cudaGetLastError());
   T3D_CUDA_CHECK(cudaEventRecord(ev[2]));
   std::vector<double> st(std::size_t(nb) * 2);

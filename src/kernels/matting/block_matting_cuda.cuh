@@ -36,9 +36,15 @@ struct DevBuf {
   }
 };
 
+// A KNN window whose search rectangle its block cuts (searched and built after the enumeration).
+struct CutWindow {
+  int block, t, x, y, slot;
+};
+
 struct BlockMattingSolver::CudaWorkspace {
   DevBuf<kernels::matting::BlockDesc> blocks;  // win_offset: start of the block's window slots
   DevBuf<int> win_count;                       // windows of each block (written on the device)
+  DevBuf<int> order;                           // CG launch order: largest block first
   // Per (frame, pixel) of the whole image, written only where needed: the KNN neighbours searched
   // over the image, and the coefficients (+ prior) of the 3x3 and KNN windows of that pixel.
   DevBuf<kernels::matting::KnnHits> hits;
@@ -48,6 +54,8 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<int> idx;
   DevBuf<int> coef_ref;
   DevBuf<double> prior;
+  DevBuf<CutWindow> cut;  // queue of cut KNN windows, and its length
+  DevBuf<int> cut_count;
   DevBuf<double> vecs;      // x, d, b, r, z, dinv, p, ap (num_vars each; p, ap used by blocks
                             // too large for shared memory)
   DevBuf<double> residuals; // per block: CG iterations, relative residual

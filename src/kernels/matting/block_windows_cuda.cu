@@ -8,8 +8,10 @@
 //  2. enumerate_windows_kernel, one thread block per image block: the block's windows in
 //     build_block_plan's order (per frame: 3x3 windows in scan order, then KNN windows), by an
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
-//     KNN window whose search rectangle the block cuts is searched and built in the block (its
-//     own pool entry), exactly as build_window does on the CPU.
+//     KNN window whose search rectangle the block cuts is only queued there;
+//  3. cut_windows_kernel, one thread per queued window: its search inside the block and its own
+//     pool entry, exactly as build_window does on the CPU. (Searching them inside step 2 left
+//     most threads of a block waiting at its barriers for the few with a cut window.)
 #include "kernels/matting/block_matting_cuda.cuh"
 
 namespace t3d {
@@ -63,6 +65,8 @@ struct SlotOut {
   double* prior;
   double* coef;  // the pool
   long long knn_base, private_base;  // pool entries of the KNN table and of the per-slot entries
+  CutWindow* cut;                    // queue of KNN windows whose search the block cuts
+  int* cut_count;
 };
 
 __device__ void write_spatial(const BlockDesc& b, int t, int x, int y, int slot, long long key,
@@ -92,9 +96,18 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
     prior[1] = pix_prior[std::size_t(key) * 2 + 1];
     return;
   }
-  const long long entry = o.private_base + slot;
-  build_window(WindowDesc{bi, t, x, y, kKnn}, b, f, p, idx, o.coef + std::size_t(entry) * kWinCoef, prior);
-  o.coef_ref[slot] = int(entry);
+  o.coef_ref[slot] = int(o.private_base + slot);
+  o.cut[atomicAdd(o.cut_count, 1)] = CutWindow{bi, t, x, y, slot};
+}
+
+__global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParams p, SlotOut o) {
+  const int n = *o.cut_count;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
+    const CutWindow c = o.cut[i];
+    build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, blocks[c.block], f, p,
+                 o.idx + std::size_t(c.slot) * kWin, o.coef + std::size_t(o.private_base + c.slot) * kWinCoef,
+                 o.prior + std::size_t(c.slot) * 2);
+  }
 }
 
 __global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParams p, bool spatial,
@@ -179,18 +192,25 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   ws.idx.reserve(cap * kWin);
   ws.coef_ref.reserve(cap);
   ws.prior.reserve(cap * 2);
+  ws.cut.reserve(cap);
+  ws.cut_count.reserve(1);
   if (cap == 0) return 0;
+  T3D_CUDA_CHECK(cudaMemset(ws.cut_count.ptr, 0, sizeof(int)));
   const int threads = 128;
   const int grid = int(std::min<std::size_t>((total + threads - 1) / threads, 132 * 32));
   pixel_windows_kernel<<<grid, threads>>>(frames, params, plan.spatial_windows, plan.knn_windows,
                                           ws.hits.ptr, ws.coef.ptr, ws.pix_prior.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   const SlotOut o{ws.idx.ptr, ws.coef_ref.ptr, ws.prior.ptr, ws.coef.ptr, (long long)total,
-                  (long long)(2 * total)};
+                  (long long)(2 * total), ws.cut.ptr, ws.cut_count.ptr};
   enumerate_windows_kernel<<<nb, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
                                                  plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
                                                  ws.win_count.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
+  if (plan.knn_windows) {
+    cut_windows_kernel<<<132 * 8, 128>>>(ws.blocks.ptr, frames, params, o);
+    T3D_CUDA_CHECK(cudaGetLastError());
+  }
   return cap;
 }
 
