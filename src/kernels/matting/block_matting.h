@@ -36,7 +36,7 @@ struct BlockSolveStats {
 
 // Launch shape of the CUDA block CG (tuning; results do not depend on it beyond summation order).
 struct CudaCgLaunch {
-  int threads = 256;        // threads per image block, a multiple of 32 in [32, 1024]
+  int threads = 512;        // threads per image block, a multiple of 32 in [32, 1024]
   // p and A p of a block live in shared memory up to this many variables (16 bytes each). 4608
   // (72 KB) lets three blocks share a multiprocessor, so a 640x480 frame's ~280 blocks run in one
   // wave on a 132-SM H100; larger blocks use global memory.

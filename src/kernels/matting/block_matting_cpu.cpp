@@ -29,7 +29,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   std::vector<double> prior(std::size_t(nw) * 2);
   // KNN neighbours once per (frame, pixel), searched over the image: the blocks' extended
   // rectangles overlap (every pixel lies in ~3 of them), and build_window falls back to the
-  // in-block search wherever a block's rectangle cuts the search window, so the windows are
+  // in-block search wherever a block's rectangle cuts the search window and the neighbours, so the windows are
   // exactly those of the per-block search (and of the CUDA backend, which searches per window).
   const int W = alpha.width, H = alpha.height;
   const std::size_t plane = std::size_t(W) * H;
@@ -55,7 +55,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   }
   // Coefficients once per distinct window: a 3x3 window of frame t at (x, y), or a KNN window
   // with the image-wide neighbours, is the same in every block whose rectangle holds it; only
-  // its variable indices differ. (KNN windows cut by their block keep their own coefficients.)
+  // its variable indices differ. (A KNN window whose block cuts its search and its neighbours
+  // keeps its own coefficients.)
   std::vector<int> cslot(nw), rep;
   {
     std::vector<int> sp_slot(plane * frames.count, -1), kn_slot(plane * frames.count, -1);
@@ -66,10 +67,9 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       if (wd.kind == kSpatial) {
         s = &sp_slot[key];
       } else {
-        int x0, x1, y0, y1, ix0, ix1, iy0, iy1;
+        int x0, x1, y0, y1;
         knn_rect(params, &plan.blocks[wd.block], W, H, wd.x, wd.y, x0, x1, y0, y1);
-        knn_rect(params, nullptr, W, H, wd.x, wd.y, ix0, ix1, iy0, iy1);
-        if (x0 == ix0 && x1 == ix1 && y0 == iy0 && y1 == iy1) s = &kn_slot[key];
+        if (knn_cache_valid(hits[slot[key]], x0, x1, y0, y1)) s = &kn_slot[key];
       }
       if (s && *s >= 0) {
         cslot[w] = *s;

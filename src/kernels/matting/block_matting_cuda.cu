@@ -42,41 +42,50 @@ __device__ void block_sum(double (&v)[N], double* red) {
 }
 
 struct Vecs {
-  double *x, *d, *b, *r, *z, *dinv, *p, *ap;  // num_vars each, by global variable index
+  double *x, *d, *b, *r, *dinv, *p, *ap;  // num_vars each, by global variable index
 };
 
 struct WindowData {
-  const int* idx;
-  const int* coef_ref;
-  const double* coef;
-  const double* prior;
+  const int* __restrict__ idx;
+  const int* __restrict__ coef_ref;
+  const double* __restrict__ coef;
+  const double* __restrict__ prior;
 };
 
 // out[v - o] += (L_w in)[v] for every window of the block (apply_window's arithmetic, with the
-// block-local arrays in or out of shared memory).
+// block-local arrays in or out of shared memory). The window's indices and coefficients are
+// read-only for the whole solve (__ldg), so their loads are issued together.
 __device__ void window_products(const BlockDesc& blk, const WindowData& wd, const double* in,
                                 double* out) {
   const int o = blk.var_offset;
   for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x) {
     const int* id = wd.idx + std::size_t(w) * kWin;
-    const double* c = wd.coef + std::size_t(wd.coef_ref[w]) * kWinCoef;
+    const double* c = wd.coef + std::size_t(__ldg(wd.coef_ref + w)) * kWinCoef;
     int loc[kWin];
     double xv[kWin];
+#pragma unroll
+    for (int i = 0; i < kWin; ++i) loc[i] = __ldg(id + i);
+#pragma unroll
     for (int i = 0; i < kWin; ++i) {
-      loc[i] = id[i] >= 0 ? id[i] - o : -1;
+      loc[i] = loc[i] >= 0 ? loc[i] - o : -1;
       xv[i] = loc[i] >= 0 ? in[loc[i]] : 0.0;
     }
+#pragma unroll
     for (int i = 0; i < kWin; ++i) {
       if (loc[i] < 0) continue;
       double acc = 0;
-      for (int j = 0; j < kWin; ++j) acc += c[tri_index(i, j)] * xv[j];
+#pragma unroll
+      for (int j = 0; j < kWin; ++j) acc += __ldg(c + tri_index(i, j)) * xv[j];
       atomicAdd(out + loc[i], acc);
     }
   }
 }
 
 // One thread block per image block; blocks are taken largest first (`order`) so that the big
-// systems do not end up in a last, nearly empty wave.
+// systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d and
+// dinv in global memory (only p and A p, which the window products gather and scatter, are in
+// shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
+// where needed rather than stored.
 __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
   extern __shared__ double smem[];
@@ -88,7 +97,11 @@ __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames fram
   const bool in_shared = n <= shared_vars;
   double* P = in_shared ? smem : v.p + o;
   double* AP = in_shared ? smem + n : v.ap + o;
-  double *X = v.x + o, *D = v.d + o, *B = v.b + o, *R = v.r + o, *Z = v.z + o, *DI = v.dinv + o;
+  double* __restrict__ X = v.x + o;
+  double* __restrict__ D = v.d + o;
+  double* __restrict__ B = v.b + o;
+  double* __restrict__ R = v.r + o;
+  double* __restrict__ DI = v.dinv + o;
   const int w0 = blk.win_offset, w1 = blk.win_offset + blk.win_count;
   for (int i = threadIdx.x; i < n; i += blockDim.x) variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
   __syncthreads();
@@ -123,7 +136,6 @@ __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames fram
     const double r = B[i] - AP[i];
     const double z = DI[i] * r;
     R[i] = r;
-    Z[i] = z;
     P[i] = z;
     AP[i] = D[i] * z;
     s3[0] += B[i] * B[i];
@@ -142,19 +154,20 @@ __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames fram
     const double a = st.step_length(s1[0]);
     if (a == 0) break;
     double s2[2] = {0, 0};  // r.z, r.r
+#pragma unroll 4
     for (int i = threadIdx.x; i < n; i += blockDim.x) {
       X[i] += a * P[i];
       const double r = R[i] - a * AP[i];
       const double z = DI[i] * r;
       R[i] = r;
-      Z[i] = z;
       s2[0] += r * z;
       s2[1] += r * r;
     }
     block_sum(s2, red);
     const double beta = st.next(s2[0], s2[1]);
+#pragma unroll 4
     for (int i = threadIdx.x; i < n; i += blockDim.x) {
-      const double p = Z[i] + beta * P[i];
+      const double p = DI[i] * R[i] + beta * P[i];
       P[i] = p;
       AP[i] = D[i] * p;
     }
@@ -210,11 +223,10 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   for (const BlockDesc& b : plan.blocks)
     if (frames.count * b.ew * b.eh <= launch.shared_vars)
       max_shared = std::max(max_shared, frames.count * b.ew * b.eh);
-  ws.vecs.reserve(nv * 8);
+  ws.vecs.reserve(nv * 7);
   ws.residuals.reserve(std::size_t(nb) * 2);
   double* base = ws.vecs.ptr;
-  const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv,
-               base + 4 * nv, base + 5 * nv, base + 6 * nv, base + 7 * nv};
+  const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv, base + 4 * nv, base + 5 * nv, base + 6 * nv};
   const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr};
   const int smem = int(2 * max_shared * sizeof(double));
   T3D_CUDA_CHECK(cudaFuncSetAttribute(cg_kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));

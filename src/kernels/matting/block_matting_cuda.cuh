@@ -56,7 +56,7 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<double> prior;
   DevBuf<CutWindow> cut;  // queue of cut KNN windows, and its length
   DevBuf<int> cut_count;
-  DevBuf<double> vecs;      // x, d, b, r, z, dinv, p, ap (num_vars each; p, ap used by blocks
+  DevBuf<double> vecs;      // x, d, b, r, dinv, p, ap (num_vars each; p, ap used by blocks
                             // too large for shared memory)
   DevBuf<double> residuals; // per block: CG iterations, relative residual
   int num_vars = 0;

@@ -8,7 +8,8 @@
 //  2. enumerate_windows_kernel, one thread block per image block: the block's windows in
 //     build_block_plan's order (per frame: 3x3 windows in scan order, then KNN windows), by an
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
-//     KNN window whose search rectangle the block cuts is only queued there;
+//     KNN window whose search the block cuts, and its image-wide neighbours with it
+//     (knn_cache_valid), is only queued there;
 //  3. cut_windows_kernel, one thread per queued window: its search inside the block and its own
 //     pool entry, exactly as build_window does on the CPU. (Searching them inside step 2 left
 //     most threads of a block waiting at its barriers for the few with a cut window.)
@@ -82,13 +83,12 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
                           int x, int y, int slot, long long key, const KnnHits* hits,
                           const double* pix_prior, const SlotOut& o) {
   const int W = f.color[0].width, H = f.color[0].height;
-  int x0, x1, y0, y1, ix0, ix1, iy0, iy1;
+  int x0, x1, y0, y1;
   knn_rect(p, &b, W, H, x, y, x0, x1, y0, y1);
-  knn_rect(p, nullptr, W, H, x, y, ix0, ix1, iy0, iy1);
   int* idx = o.idx + std::size_t(slot) * kWin;
   double* prior = o.prior + std::size_t(slot) * 2;
-  if (x0 == ix0 && x1 == ix1 && y0 == iy0 && y1 == iy1) {
-    const KnnHits& h = hits[key];
+  const KnnHits& h = hits[key];
+  if (knn_cache_valid(h, x0, x1, y0, y1)) {
     idx[0] = var_index(b, t, x, y);
     for (int i = 0; i < kWin - 1; ++i) idx[1 + i] = i < h.count ? var_index(b, h.t[i], h.x[i], h.y[i]) : -1;
     o.coef_ref[slot] = int(o.knn_base + key);

@@ -274,11 +274,22 @@ T3D_HD inline void knn_rect(const SolveParams& p, const BlockDesc* b, int w, int
   y1 = y + p.search_radius < hy ? y + p.search_radius : hy;
 }
 
+// Whether the neighbours `h` searched over the whole image are also those of the search in the
+// rectangle [x0, x1] x [y0, y1] (a block's clipped search rectangle): exactly when they all lie
+// inside it. (The k best of a candidate subset that holds the k best of the whole set are the
+// same k, in the same order, ties included, since the scan order of the subset is the scan order
+// of the whole.) Saves the search of most windows whose rectangle the block cuts.
+T3D_HD inline bool knn_cache_valid(const KnnHits& h, int x0, int x1, int y0, int y1) {
+  for (int i = 0; i < h.count; ++i)
+    if (h.x[i] < x0 || h.x[i] > x1 || h.y[i] < y0 || h.y[i] > y1) return false;
+  return true;
+}
+
 // Builds one window of a block system: its variable indices (idx, -1 where absent) and its
 // Laplacian coefficients. Deterministic on both backends (integer KNN distances, fixed scan order,
 // ties to the earlier candidate). `cached` (optional): the KNN neighbours of the window's pixel
-// searched over the whole image (knn_rect with b = null); used only where the block's rectangle
-// does not cut the search rectangle, i.e. where they are exactly what the search would return.
+// searched over the whole image (knn_rect with b = null); used wherever they are exactly what the
+// search in the block would return (knn_cache_valid), else the block's search runs.
 // coef null: indices and prior only (a window whose coefficients are shared with an identical
 // window of another block). Returns whether the cached neighbours were used.
 T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
@@ -303,12 +314,7 @@ T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const F
     int x0, x1, y0, y1;
     knn_rect(p, &b, f.color[w.t].width, f.color[w.t].height, w.x, w.y, x0, x1, y0, y1);
     KnnHits local;
-    const KnnHits* hits = cached;
-    if (hits) {
-      int ix0, ix1, iy0, iy1;
-      knn_rect(p, nullptr, f.color[w.t].width, f.color[w.t].height, w.x, w.y, ix0, ix1, iy0, iy1);
-      if (ix0 != x0 || ix1 != x1 || iy0 != y0 || iy1 != y1) hits = nullptr;
-    }
+    const KnnHits* hits = cached && knn_cache_valid(*cached, x0, x1, y0, y1) ? cached : nullptr;
     used_cache = hits != nullptr;
     if (!hits) {
       knn_search(f, p, w.t, w.x, w.y, x0, x1, y0, y1, local);
