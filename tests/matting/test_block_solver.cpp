@@ -125,9 +125,17 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
   float worst = 0;
   for (std::size_t i = 0; i < a_cpu.size(); ++i)
     worst = std::max(worst, std::abs(a_cpu.data()[i] - a_gpu.data()[i]));
-  std::printf("temporal matting CPU/CUDA max |dalpha| = %.3g (CG iterations %d / %d)\n", worst,
-              cpu_tm.stats().max_iterations, gpu_tm.stats().max_iterations);
+  // Every variable of every block, the margins' and the neighbouring frames' included (where a
+  // different KNN neighbour set would show even if the kept alpha hid it).
+  const std::vector<double> x_cpu = cpu_tm.last_solution(), x_gpu = gpu_tm.last_solution();
+  ASSERT_EQ(x_cpu.size(), x_gpu.size());
+  double worst_x = 0;
+  for (std::size_t i = 0; i < x_cpu.size(); ++i) worst_x = std::max(worst_x, std::abs(x_cpu[i] - x_gpu[i]));
+  std::printf("temporal matting CPU/CUDA max |dalpha| = %.3g, max |dx| over %zu variables = %.3g "
+              "(CG iterations %d / %d)\n", worst, x_cpu.size(), worst_x, cpu_tm.stats().max_iterations,
+              gpu_tm.stats().max_iterations);
   EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(worst_x, 1e-4);
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(BlockSolver);

@@ -1,5 +1,5 @@
 // The windows of every block of a frame, built on the device (no host window list, no upload):
-//  1. pixel_windows_kernel, one thread per (frame, pixel): where the pixel is unknown, its KNN
+//  1. pixel_windows_kernel, one lane per (frame, pixel): where the pixel is unknown, its KNN
 //     neighbours searched over the whole image and the coefficients (and temporal prior) of its
 //     KNN window; where its 3x3 window touches an unknown, that window's coefficients. These are
 //     the windows of every block whose rectangle does not cut them, so each is built once although
@@ -10,10 +10,11 @@
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
 //     KNN window whose search the block cuts, and its image-wide neighbours with it
 //     (knn_cache_valid), is only queued there;
-//  3. cut_windows_kernel, one thread per queued window: its search inside the block and its own
+//  3. cut_windows_kernel, one warp per queued window: its search inside the block and its own
 //     pool entry, exactly as build_window does on the CPU. (Searching them inside step 2 left
 //     most threads of a block waiting at its barriers for the few with a cut window.)
 #include "kernels/matting/block_matting_cuda.cuh"
+#include "kernels/matting/knn_warp_cuda.cuh"
 
 namespace t3d {
 
@@ -38,24 +39,40 @@ __device__ BlockDesc image_block(int w, int h) {
   return b;
 }
 
+// One warp per 32 consecutive (frame, pixel) entries: the warp searches the KNN neighbours of
+// each unknown pixel among them together (knn_search_warp), then every lane builds the windows of
+// its own pixel. (A thread per pixel left three quarters of each warp idle along the thin band.)
 __global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool knn,
                                      KnnHits* hits, double* coef, double* pix_prior) {
   const int W = f.color[0].width, H = f.color[0].height;
   const long long plane = (long long)W * H, total = plane * f.count;
   const BlockDesc img = image_block(W, H);
+  const int lane = threadIdx.x & 31;
+  const long long segments = (total + 31) / 32, warps = (long long)gridDim.x * blockDim.x / 32;
   int idx[kWin];
-  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < total;
-       i += (long long)gridDim.x * blockDim.x) {
-    const int t = int(i / plane);
-    const int r = int(i - t * plane), y = r / W, x = r - y * W;
-    if (knn && is_unknown(f.trimap[t](x, y))) {
+  for (long long seg = (blockIdx.x * (long long)blockDim.x + threadIdx.x) / 32; seg < segments; seg += warps) {
+    const long long i = seg * 32 + lane;
+    const bool valid = i < total;
+    const int t = valid ? int(i / plane) : 0;
+    const int r = valid ? int(i - t * plane) : 0, y = r / W, x = r - y * W;
+    const bool unknown = valid && knn && is_unknown(f.trimap[t](x, y));
+    KnnHits mine;
+    for (unsigned m = __ballot_sync(0xffffffffu, unknown); m; m &= m - 1) {
+      const int l = __ffs(m) - 1;
+      const int tl = __shfl_sync(0xffffffffu, t, l), xl = __shfl_sync(0xffffffffu, x, l),
+                yl = __shfl_sync(0xffffffffu, y, l);
       int x0, x1, y0, y1;
-      knn_rect(p, nullptr, W, H, x, y, x0, x1, y0, y1);
-      knn_search(f, p, t, x, y, x0, x1, y0, y1, hits[i]);
-      build_window(WindowDesc{0, t, x, y, kKnn}, img, f, p, idx,
-                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &hits[i]);
+      knn_rect(p, nullptr, W, H, xl, yl, x0, x1, y0, y1);
+      KnnHits h;
+      knn_search_warp(f, p, tl, xl, yl, x0, x1, y0, y1, h);
+      if (lane == l) mine = h;
     }
-    if (spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
+    if (unknown) {
+      hits[i] = mine;
+      build_window(WindowDesc{0, t, x, y, kKnn}, img, f, p, idx,
+                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &mine);
+    }
+    if (valid && spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
       build_window(WindowDesc{0, t, x, y, kSpatial}, img, f, p, idx, coef + std::size_t(i) * kWinCoef);
   }
 }
@@ -100,13 +117,22 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
   o.cut[atomicAdd(o.cut_count, 1)] = CutWindow{bi, t, x, y, slot};
 }
 
+// One warp per queued window: the search in the block's rectangle (knn_search_warp), then lane 0
+// builds the window from it.
 __global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParams p, SlotOut o) {
-  const int n = *o.cut_count;
-  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
+  const int n = *o.cut_count, lane = threadIdx.x & 31;
+  const int W = f.color[0].width, H = f.color[0].height;
+  const int warps = gridDim.x * blockDim.x / 32;
+  for (int i = (blockIdx.x * blockDim.x + threadIdx.x) / 32; i < n; i += warps) {
     const CutWindow c = o.cut[i];
-    build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, blocks[c.block], f, p,
-                 o.idx + std::size_t(c.slot) * kWin, o.coef + std::size_t(o.private_base + c.slot) * kWinCoef,
-                 o.prior + std::size_t(c.slot) * 2);
+    const BlockDesc b = blocks[c.block];
+    int x0, x1, y0, y1;
+    knn_rect(p, &b, W, H, c.x, c.y, x0, x1, y0, y1);
+    KnnHits h;
+    knn_search_warp(f, p, c.t, c.x, c.y, x0, x1, y0, y1, h);
+    if (lane == 0)  // h is the block's own search, so build_window takes it (knn_cache_valid)
+      build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, b, f, p, o.idx + std::size_t(c.slot) * kWin,
+                   o.coef + std::size_t(o.private_base + c.slot) * kWinCoef, o.prior + std::size_t(c.slot) * 2, &h);
   }
 }
 
@@ -208,7 +234,7 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
                                                  ws.win_count.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   if (plan.knn_windows) {
-    cut_windows_kernel<<<132 * 8, 128>>>(ws.blocks.ptr, frames, params, o);
+    cut_windows_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, frames, params, o);
     T3D_CUDA_CHECK(cudaGetLastError());
   }
   return cap;
