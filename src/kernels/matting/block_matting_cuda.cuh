@@ -54,6 +54,7 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<int> idx;
   DevBuf<int> coef_ref;
   DevBuf<double> prior;
+  DevBuf<unsigned> packed;  // KNN features, one word per (frame, pixel) (knn_warp_cuda.cuh)
   DevBuf<CutWindow> cut;  // queue of cut KNN windows, and its length
   DevBuf<int> cut_count;
   DevBuf<double> vecs;      // x, d, b, r, dinv, p, ap (num_vars each; p, ap used by blocks

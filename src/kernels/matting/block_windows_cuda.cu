@@ -42,7 +42,17 @@ __device__ BlockDesc image_block(int w, int h) {
 // One warp per 32 consecutive (frame, pixel) entries: the warp searches the KNN neighbours of
 // each unknown pixel among them together (knn_search_warp), then every lane builds the windows of
 // its own pixel. (A thread per pixel left three quarters of each warp idle along the thin band.)
-__global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool knn,
+__global__ void pack_features_kernel(Frames f, unsigned* out) {
+  const int W = f.color[0].width, H = f.color[0].height;
+  const long long plane = (long long)W * H;
+  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < plane * f.count;
+       i += (long long)gridDim.x * blockDim.x) {
+    const int t = int(i / plane), r = int(i - t * plane), y = r / W, x = r - y * W;
+    out[i] = pack_rgb(f.feature[t].data ? f.feature[t](x, y) : f.color[t](x, y));
+  }
+}
+
+__global__ void pixel_windows_kernel(Frames f, PackedFeatures pf, SolveParams p, bool spatial, bool knn,
                                      KnnHits* hits, double* coef, double* pix_prior) {
   const int W = f.color[0].width, H = f.color[0].height;
   const long long plane = (long long)W * H, total = plane * f.count;
@@ -64,7 +74,7 @@ __global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool
       int x0, x1, y0, y1;
       knn_rect(p, nullptr, W, H, xl, yl, x0, x1, y0, y1);
       KnnHits h;
-      knn_search_warp(f, p, tl, xl, yl, x0, x1, y0, y1, h);
+      knn_search_warp(pf, p, tl, xl, yl, x0, x1, y0, y1, h);
       if (lane == l) mine = h;
     }
     if (unknown) {
@@ -119,7 +129,8 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
 
 // One warp per queued window: the search in the block's rectangle (knn_search_warp), then lane 0
 // builds the window from it.
-__global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParams p, SlotOut o) {
+__global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, PackedFeatures pf, SolveParams p,
+                                   SlotOut o) {
   const int n = *o.cut_count, lane = threadIdx.x & 31;
   const int W = f.color[0].width, H = f.color[0].height;
   const int warps = gridDim.x * blockDim.x / 32;
@@ -129,7 +140,7 @@ __global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParam
     int x0, x1, y0, y1;
     knn_rect(p, &b, W, H, c.x, c.y, x0, x1, y0, y1);
     KnnHits h;
-    knn_search_warp(f, p, c.t, c.x, c.y, x0, x1, y0, y1, h);
+    knn_search_warp(pf, p, c.t, c.x, c.y, x0, x1, y0, y1, h);
     if (lane == 0)  // h is the block's own search, so build_window takes it (knn_cache_valid)
       build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, b, f, p, o.idx + std::size_t(c.slot) * kWin,
                    o.coef + std::size_t(o.private_base + c.slot) * kWinCoef, o.prior + std::size_t(c.slot) * 2, &h);
@@ -224,7 +235,17 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   T3D_CUDA_CHECK(cudaMemset(ws.cut_count.ptr, 0, sizeof(int)));
   const int threads = 128;
   const int grid = int(std::min<std::size_t>((total + threads - 1) / threads, 132 * 32));
-  pixel_windows_kernel<<<grid, threads>>>(frames, params, plan.spatial_windows, plan.knn_windows,
+  ws.packed.reserve(total);
+  PackedFeatures pf{};
+  pf.width = frames.color[0].width;
+  pf.height = frames.color[0].height;
+  pf.count = frames.count;
+  for (int t = 0; t < frames.count; ++t) pf.px[t] = ws.packed.ptr + t * plane;
+  if (plan.knn_windows) {
+    pack_features_kernel<<<grid, threads>>>(frames, ws.packed.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
+  }
+  pixel_windows_kernel<<<grid, threads>>>(frames, pf, params, plan.spatial_windows, plan.knn_windows,
                                           ws.hits.ptr, ws.coef.ptr, ws.pix_prior.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   const SlotOut o{ws.idx.ptr, ws.coef_ref.ptr, ws.prior.ptr, ws.coef.ptr, (long long)total,
@@ -234,7 +255,7 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
                                                  ws.win_count.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   if (plan.knn_windows) {
-    cut_windows_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, frames, params, o);
+    cut_windows_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, frames, pf, params, o);
     T3D_CUDA_CHECK(cudaGetLastError());
   }
   return cap;
