@@ -57,6 +57,7 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<unsigned> packed;  // KNN features, one word per (frame, pixel) (knn_warp_cuda.cuh)
   DevBuf<CutWindow> cut;  // queue of cut KNN windows, and its length
   DevBuf<int> cut_count;
+  DevBuf<kernels::matting::KnnHits> cut_hits;  // their neighbours (searched in the block)
   DevBuf<double> vecs;      // x, d, b, r, dinv, p, ap (num_vars each; p, ap used by blocks
                             // too large for shared memory)
   DevBuf<double> residuals; // per block: CG iterations, relative residual

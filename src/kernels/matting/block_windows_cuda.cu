@@ -1,7 +1,8 @@
 // The windows of every block of a frame, built on the device (no host window list, no upload):
-//  1. pixel_windows_kernel, one lane per (frame, pixel): where the pixel is unknown, its KNN
-//     neighbours searched over the whole image and the coefficients (and temporal prior) of its
-//     KNN window; where its 3x3 window touches an unknown, that window's coefficients. These are
+//  1. pixel_knn_kernel (a warp per 32 pixels) searches the KNN neighbours of every unknown pixel
+//     over the whole image; pixel_windows_kernel, one thread per (frame, pixel), builds the
+//     coefficients (and temporal prior) of its KNN window and, where its 3x3 window touches an
+//     unknown, that window's coefficients. These are
 //     the windows of every block whose rectangle does not cut them, so each is built once although
 //     the blocks' extended rectangles overlap (a pixel lies in ~3 of them), and the pool of
 //     distinct coefficients stays small enough for the L2 cache during the CG.
@@ -10,8 +11,9 @@
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
 //     KNN window whose search the block cuts, and its image-wide neighbours with it
 //     (knn_cache_valid), is only queued there;
-//  3. cut_windows_kernel, one warp per queued window: its search inside the block and its own
-//     pool entry, exactly as build_window does on the CPU. (Searching them inside step 2 left
+//  3. cut_knn_kernel, one warp per queued window, searches inside the block, and
+//     cut_windows_kernel builds the window's own pool entry from it, exactly as build_window does
+//     on the CPU. (Searching them inside step 2 left
 //     most threads of a block waiting at its barriers for the few with a cut window.)
 #include "kernels/matting/block_matting_cuda.cuh"
 #include "kernels/matting/knn_warp_cuda.cuh"
@@ -40,33 +42,19 @@ __device__ BlockDesc image_block(int w, int h) {
 }
 
 // One warp per 32 consecutive (frame, pixel) entries: the warp searches the KNN neighbours of
-// each unknown pixel among them together (knn_search_warp), then every lane builds the windows of
-// its own pixel. (A thread per pixel left three quarters of each warp idle along the thin band.)
-__global__ void pack_features_kernel(Frames f, unsigned* out) {
-  const int W = f.color[0].width, H = f.color[0].height;
-  const long long plane = (long long)W * H;
-  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < plane * f.count;
-       i += (long long)gridDim.x * blockDim.x) {
-    const int t = int(i / plane), r = int(i - t * plane), y = r / W, x = r - y * W;
-    out[i] = pack_rgb(f.feature[t].data ? f.feature[t](x, y) : f.color[t](x, y));
-  }
-}
-
-__global__ void pixel_windows_kernel(Frames f, PackedFeatures pf, SolveParams p, bool spatial, bool knn,
-                                     KnnHits* hits, double* coef, double* pix_prior) {
+// each unknown pixel among them together (knn_search_warp). (A thread per pixel left three
+// quarters of each warp idle along the thin band.)
+__global__ void pixel_knn_kernel(Frames f, PackedFeatures pf, SolveParams p, KnnHits* hits) {
   const int W = f.color[0].width, H = f.color[0].height;
   const long long plane = (long long)W * H, total = plane * f.count;
-  const BlockDesc img = image_block(W, H);
   const int lane = threadIdx.x & 31;
   const long long segments = (total + 31) / 32, warps = (long long)gridDim.x * blockDim.x / 32;
-  int idx[kWin];
   for (long long seg = (blockIdx.x * (long long)blockDim.x + threadIdx.x) / 32; seg < segments; seg += warps) {
     const long long i = seg * 32 + lane;
     const bool valid = i < total;
     const int t = valid ? int(i / plane) : 0;
     const int r = valid ? int(i - t * plane) : 0, y = r / W, x = r - y * W;
-    const bool unknown = valid && knn && is_unknown(f.trimap[t](x, y));
-    KnnHits mine;
+    const bool unknown = valid && is_unknown(f.trimap[t](x, y));
     for (unsigned m = __ballot_sync(0xffffffffu, unknown); m; m &= m - 1) {
       const int l = __ffs(m) - 1;
       const int tl = __shfl_sync(0xffffffffu, t, l), xl = __shfl_sync(0xffffffffu, x, l),
@@ -75,14 +63,27 @@ __global__ void pixel_windows_kernel(Frames f, PackedFeatures pf, SolveParams p,
       knn_rect(p, nullptr, W, H, xl, yl, x0, x1, y0, y1);
       KnnHits h;
       knn_search_warp(pf, p, tl, xl, yl, x0, x1, y0, y1, h);
-      if (lane == l) mine = h;
+      if (lane == 0) hits[seg * 32 + l] = h;
     }
-    if (unknown) {
-      hits[i] = mine;
+  }
+}
+
+// One thread per (frame, pixel): where the pixel is unknown, its KNN window (from its image-wide
+// neighbours) and temporal prior; where its 3x3 window touches an unknown, that window.
+__global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool knn,
+                                     const KnnHits* hits, double* coef, double* pix_prior) {
+  const int W = f.color[0].width, H = f.color[0].height;
+  const long long plane = (long long)W * H, total = plane * f.count;
+  const BlockDesc img = image_block(W, H);
+  int idx[kWin];
+  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < total;
+       i += (long long)gridDim.x * blockDim.x) {
+    const int t = int(i / plane);
+    const int r = int(i - t * plane), y = r / W, x = r - y * W;
+    if (knn && is_unknown(f.trimap[t](x, y)))
       build_window(WindowDesc{0, t, x, y, kKnn}, img, f, p, idx,
-                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &mine);
-    }
-    if (valid && spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
+                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &hits[i]);
+    if (spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
       build_window(WindowDesc{0, t, x, y, kSpatial}, img, f, p, idx, coef + std::size_t(i) * kWinCoef);
   }
 }
@@ -127,23 +128,31 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
   o.cut[atomicAdd(o.cut_count, 1)] = CutWindow{bi, t, x, y, slot};
 }
 
-// One warp per queued window: the search in the block's rectangle (knn_search_warp), then lane 0
-// builds the window from it.
-__global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, PackedFeatures pf, SolveParams p,
-                                   SlotOut o) {
+// One warp per queued window: its search in the block's rectangle (knn_search_warp).
+__global__ void cut_knn_kernel(const BlockDesc* blocks, PackedFeatures pf, SolveParams p, SlotOut o,
+                               KnnHits* cut_hits) {
   const int n = *o.cut_count, lane = threadIdx.x & 31;
-  const int W = f.color[0].width, H = f.color[0].height;
   const int warps = gridDim.x * blockDim.x / 32;
   for (int i = (blockIdx.x * blockDim.x + threadIdx.x) / 32; i < n; i += warps) {
     const CutWindow c = o.cut[i];
-    const BlockDesc b = blocks[c.block];
     int x0, x1, y0, y1;
-    knn_rect(p, &b, W, H, c.x, c.y, x0, x1, y0, y1);
+    knn_rect(p, &blocks[c.block], pf.width, pf.height, c.x, c.y, x0, x1, y0, y1);
     KnnHits h;
     knn_search_warp(pf, p, c.t, c.x, c.y, x0, x1, y0, y1, h);
-    if (lane == 0)  // h is the block's own search, so build_window takes it (knn_cache_valid)
-      build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, b, f, p, o.idx + std::size_t(c.slot) * kWin,
-                   o.coef + std::size_t(o.private_base + c.slot) * kWinCoef, o.prior + std::size_t(c.slot) * 2, &h);
+    if (lane == 0) cut_hits[i] = h;
+  }
+}
+
+// One thread per queued window: the window from its block's own search (which build_window
+// takes as it is: knn_cache_valid holds for it).
+__global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParams p, SlotOut o,
+                                   const KnnHits* cut_hits) {
+  const int n = *o.cut_count;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
+    const CutWindow c = o.cut[i];
+    build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, blocks[c.block], f, p, o.idx + std::size_t(c.slot) * kWin,
+                 o.coef + std::size_t(o.private_base + c.slot) * kWinCoef, o.prior + std::size_t(c.slot) * 2,
+                 &cut_hits[i]);
   }
 }
 
@@ -230,6 +239,7 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   ws.coef_ref.reserve(cap);
   ws.prior.reserve(cap * 2);
   ws.cut.reserve(cap);
+  ws.cut_hits.reserve(cap);
   ws.cut_count.reserve(1);
   if (cap == 0) return 0;
   T3D_CUDA_CHECK(cudaMemset(ws.cut_count.ptr, 0, sizeof(int)));
@@ -244,8 +254,10 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   if (plan.knn_windows) {
     pack_features_kernel<<<grid, threads>>>(frames, ws.packed.ptr);
     T3D_CUDA_CHECK(cudaGetLastError());
+    pixel_knn_kernel<<<grid, threads>>>(frames, pf, params, ws.hits.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
   }
-  pixel_windows_kernel<<<grid, threads>>>(frames, pf, params, plan.spatial_windows, plan.knn_windows,
+  pixel_windows_kernel<<<grid, threads>>>(frames, params, plan.spatial_windows, plan.knn_windows,
                                           ws.hits.ptr, ws.coef.ptr, ws.pix_prior.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   const SlotOut o{ws.idx.ptr, ws.coef_ref.ptr, ws.prior.ptr, ws.coef.ptr, (long long)total,
@@ -255,7 +267,9 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
                                                  ws.win_count.ptr);
   T3D_CUDA_CHECK(cudaGetLastError());
   if (plan.knn_windows) {
-    cut_windows_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, frames, pf, params, o);
+    cut_knn_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, pf, params, o, ws.cut_hits.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
+    cut_windows_kernel<<<132 * 4, 128>>>(ws.blocks.ptr, frames, params, o, ws.cut_hits.ptr);
     T3D_CUDA_CHECK(cudaGetLastError());
   }
   return cap;
