@@ -41,6 +41,16 @@ __device__ BlockDesc image_block(int w, int h) {
   return b;
 }
 
+__global__ void pack_features_kernel(Frames f, unsigned* out) {
+  const int W = f.color[0].width, H = f.color[0].height;
+  const long long plane = (long long)W * H;
+  for (long long i = blockIdx.x * (long long)blockDim.x + threadIdx.x; i < plane * f.count;
+       i += (long long)gridDim.x * blockDim.x) {
+    const int t = int(i / plane), r = int(i - t * plane), y = r / W, x = r - y * W;
+    out[i] = pack_rgb(f.feature[t].data ? f.feature[t](x, y) : f.color[t](x, y));
+  }
+}
+
 // One warp per 32 consecutive (frame, pixel) entries: the warp searches the KNN neighbours of
 // each unknown pixel among them together (knn_search_warp). (A thread per pixel left three
 // quarters of each warp idle along the thin band.)
