@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/memory.h"
 
 namespace t3d {
 
@@ -61,28 +62,37 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
       throw std::invalid_argument("temporal matting: frames and trimaps must all be " +
                                   std::to_string(W) + "x" + std::to_string(H));
   const auto t_plan = std::chrono::steady_clock::now();
-  // Host copies of the trimaps for the partition and the window lists (one small download per
-  // frame on CUDA; the solve itself stays on the device).
-  Image<std::uint8_t> tri_host[3];
-  ImageView<const std::uint8_t> tv[3];
+  // The trimaps on `device`, widened by band_union (the neighbours' unknowns added to the
+  // current frame's, or every frame's, band) there.
+  Image<std::uint8_t> tri_d[3], tri_union[3];
+  ImageView<const std::uint8_t> tri[3];
   for (int t = 0; t < 3; ++t) {
-    if (fr[t].trimap->device() != Device::CPU) tri_host[t] = fr[t].trimap->to(Device::CPU);
-    tv[t] = fr[t].trimap->device() == Device::CPU ? fr[t].trimap->view() : tri_host[t].cview();
+    if (fr[t].trimap->device() != device) tri_d[t] = fr[t].trimap->to(device);
+    tri[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
   }
-  // band_union: the neighbours' unknowns added to the current frame's (or every frame's) trimap.
-  Image<std::uint8_t> tri_union[3];
   if (opt_.band_union != kBandUnionOff && (prev_in.trimap || next_in.trimap)) {
     for (int t = 0; t < 3; ++t) {
       if (t != 1 && opt_.band_union != kBandUnionAll) continue;
       ImageView<const std::uint8_t> others[2];
       int n = 0;
       for (int s = 0; s < 3; ++s)
-        if (s != t) others[n++] = tv[s];
-      tri_union[t] = Image<std::uint8_t>(W, H, Device::CPU);
-      union_unknown_band(tv[t], others, n, tri_union[t].view());
+        if (s != t) others[n++] = tri[s];
+      tri_union[t] = Image<std::uint8_t>(W, H, device);
+      union_unknown_band(tri[t], others, n, tri_union[t].view(), device);
     }
     for (int t = 0; t < 3; ++t)
-      if (!tri_union[t].empty()) tv[t] = tri_union[t].cview();
+      if (!tri_union[t].empty()) tri[t] = tri_union[t].cview();
+  }
+  // The partition and the blocks are made on the host. The CPU builds the windows there too,
+  // from all three trimaps; CUDA builds them on the device, so the host needs only the current
+  // frame's trimap (one download per frame; build_block_plan without host windows reads no other).
+  Image<std::uint8_t> cur_host;
+  ImageView<const std::uint8_t> tv[3] = {tri[0], tri[1], tri[2]};
+  if (device != Device::CPU) {
+    cur_host = Image<std::uint8_t>(W, H, Device::CPU);
+    device_memcpy_2d(cur_host.data(), cur_host.view().stride, Device::CPU, tri[1].data, tri[1].stride, device,
+                     std::size_t(W), std::size_t(H));
+    tv[0] = tv[1] = tv[2] = cur_host.cview();
   }
   const auto rects = partition_trimap(tv[1], opt_.partition);
   PlanOptions po;
@@ -95,23 +105,14 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   plan_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_plan).count();
 
   Image<Rgb8> col_d[3];
-  Image<std::uint8_t> tri_d[3];
   Frames f{};
   f.count = 3;
   f.current = 1;
   for (int t = 0; t < 3; ++t) {
     if (fr[t].color->device() != device) col_d[t] = fr[t].color->to(device);
     f.color[t] = fr[t].color->device() == device ? fr[t].color->cview() : col_d[t].cview();
-    if (!tri_union[t].empty()) {
-      if (device != Device::CPU) tri_d[t] = tri_union[t].to(device);
-      f.trimap[t] = device == Device::CPU ? tri_union[t].cview() : tri_d[t].cview();
-    } else {
-      if (fr[t].trimap->device() != device) tri_d[t] = fr[t].trimap->to(device);
-      f.trimap[t] = fr[t].trimap->device() == device ? fr[t].trimap->cview() : tri_d[t].cview();
-    }
+    f.trimap[t] = tri[t];
   }
-  Image<std::uint8_t> tri_own_d;
-  if (cur.trimap->device() != device) tri_own_d = cur.trimap->to(device);
   Image<Rgb8> feat[3];
   if (opt_.feature_blur)
     for (int t = 0; t < 3; ++t) {
@@ -138,7 +139,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   fill_mk_table(sp, opt_.sigma);
   // Known pixels (and pixels of no block) from the current frame's own trimap.
   Image<float> alpha(W, H, device);
-  trimap_alpha(cur.trimap->device() == device ? cur.trimap->cview() : tri_own_d.cview(), alpha.view(), device);
+  trimap_alpha(cur.trimap->device() == device ? cur.trimap->cview() : tri_d[1].cview(), alpha.view(), device);
   solver_->solve(plan_, f, sp, alpha.view(), device);
   synchronize(device);
   if (opt_.previous_alpha_weight > 0 || opt_.warm_start) last_alpha_ = alpha.clone();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kernels/matting/block_matting.h"
 #include "kernels/matting/matting_impl.h"
 
 namespace t3d {
@@ -54,24 +55,8 @@ std::vector<BlockRect> partition_trimap(ImageView<const std::uint8_t> trimap,
 }
 
 void union_unknown_band(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others,
-                        int count, ImageView<std::uint8_t> out) {
-  using kernels::matting::is_unknown;
-  for (int i = 0; i < count; ++i)
-    if (others[i].width != own.width || others[i].height != own.height)
-      throw std::invalid_argument("union_unknown_band: trimaps of different sizes");
-  if (out.width != own.width || out.height != own.height)
-    throw std::invalid_argument("union_unknown_band: output of a different size");
-  for (int y = 0; y < own.height; ++y)
-    for (int x = 0; x < own.width; ++x) {
-      std::uint8_t v = own(x, y);
-      if (!is_unknown(v))
-        for (int i = 0; i < count; ++i)
-          if (is_unknown(others[i](x, y))) {
-            v = 128;
-            break;
-          }
-      out(x, y) = v;
-    }
+                        int count, ImageView<std::uint8_t> out, Device device) {
+  band_union(own, others, count, out, device);
 }
 
 }  // namespace t3d

@@ -27,7 +27,8 @@ struct PlanOptions {
   bool host_windows = true;
 };
 
-// trimaps[0..count-1] are host views of each frame's trimap (same size).
+// trimaps[0..count-1] are host views of each frame's trimap (same size). Without host_windows
+// only the current frame's (trimaps[count / 2]) is read.
 BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
                            const ImageView<const std::uint8_t>* trimaps, int count,
                            const PlanOptions& opt);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/image.h"
+#include "device_test.h"
 #include "matting/trimap_blocks.h"
 
 using namespace t3d;
@@ -73,18 +74,24 @@ TEST(Partition, BlockSizeScalesWithResolution) {
 }
 
 // The band union (temporal matting's band_union): unknown wherever any frame is unknown; the
-// frame's own known label elsewhere (checked pixel by pixel against the definition).
-TEST(Partition, BandUnionContainsEveryFramesBandAndKeepsKnownLabels) {
+// frame's own known label elsewhere (checked pixel by pixel against the definition), on each
+// device.
+class BandUnionTest : public test::DeviceTest {};
+
+TEST_P(BandUnionTest, ContainsEveryFramesBandAndKeepsKnownLabels) {
   const int W = 40, H = 30;
-  Image<std::uint8_t> own(W, H), a(W, H), b(W, H), out(W, H);
+  Image<std::uint8_t> own(W, H), a(W, H), b(W, H), out;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       own(x, y) = x < 15 ? 0 : x < 18 ? 128 : 255;
       a(x, y) = x < 12 ? 0 : x < 16 ? 128 : 255;            // band moved left
       b(x, y) = (x + y) % 7 == 0 ? 200 : (x < 20 ? 0 : 255);  // scattered unknowns, other labels
     }
-  const ImageView<const std::uint8_t> others[2] = {a.cview(), b.cview()};
-  union_unknown_band(own.cview(), others, 2, out.view());
+  const Image<std::uint8_t> own_d = on_device(own), a_d = on_device(a), b_d = on_device(b);
+  Image<std::uint8_t> out_d(W, H, device());
+  const ImageView<const std::uint8_t> others[2] = {a_d.cview(), b_d.cview()};
+  union_unknown_band(own_d.cview(), others, 2, out_d.view(), device());
+  out = out_d.to(Device::CPU);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const bool unk = own(x, y) == 128 || a(x, y) == 128 || b(x, y) == 200;
@@ -93,9 +100,13 @@ TEST(Partition, BandUnionContainsEveryFramesBandAndKeepsKnownLabels) {
       } else {
         EXPECT_EQ(out(x, y), own(x, y)) << x << "," << y;
       }
-      if (own(x, y) == 128) EXPECT_EQ(out(x, y), 128);  // own unknown values unchanged
+      if (own(x, y) == 128) {
+        EXPECT_EQ(out(x, y), 128);  // own unknown values unchanged
+      }
     }
-  Image<std::uint8_t> small(W - 1, H);
+  Image<std::uint8_t> small(W - 1, H, device());
   const ImageView<const std::uint8_t> bad[1] = {small.cview()};
-  EXPECT_THROW(union_unknown_band(own.cview(), bad, 1, out.view()), std::invalid_argument);
+  EXPECT_THROW(union_unknown_band(own_d.cview(), bad, 1, out_d.view(), device()), std::invalid_argument);
 }
+
+T3D_INSTANTIATE_DEVICE_TEST(BandUnionTest);

@@ -26,6 +26,20 @@ void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, 
   T3D_DISPATCH(device, trimap_alpha, trimap, alpha);
 }
 
+void band_union(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others, int count,
+                ImageView<std::uint8_t> out, Device device) {
+  if (count < 0 || count > 2) throw std::invalid_argument("band_union: 0 to 2 other trimaps");
+  kernels::matting::BandUnion k{own, {}, count, out};
+  for (int i = 0; i < count; ++i) {
+    if (others[i].width != own.width || others[i].height != own.height)
+      throw std::invalid_argument("union_unknown_band: trimaps of different sizes");
+    k.other[i] = others[i];
+  }
+  if (out.width != own.width || out.height != own.height)
+    throw std::invalid_argument("union_unknown_band: output of a different size");
+  T3D_DISPATCH(device, band_union, k);
+}
+
 void fill_mk_table(kernels::matting::SolveParams& params, double sigma) {
   if (!(sigma > 0)) throw std::invalid_argument("matting: kernel sigma must be positive");
   for (int d2 = 0; d2 < kernels::matting::kMkTable; ++d2)

@@ -77,11 +77,16 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device);
 // alpha = 1 where trimap is 255, else 0, on `device` (same size).
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device);
 
+// BandUnion (matting_impl.h) of own and others[0..count-1] (count 0..2) into out, on `device`.
+void band_union(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others, int count,
+                ImageView<std::uint8_t> out, Device device);
+
 // Fills params.mk with exp(-d2 / (2 sigma^2)) for d2 = 0..kMkTable-1.
 void fill_mk_table(kernels::matting::SolveParams& params, double sigma);
 
 namespace cpu {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,
@@ -89,6 +94,7 @@ void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
 }
 namespace cuda {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,

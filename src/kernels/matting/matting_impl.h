@@ -396,6 +396,21 @@ struct FeatureBlur {
   }
 };
 
+// out = own, with 128 where own is known but one of the `count` (0..2) others is unknown: the
+// union of the unknown bands, known labels kept outside it (temporal matting's band_union).
+struct BandUnion {
+  ImageView<const std::uint8_t> own, other[2];
+  int count;
+  ImageView<std::uint8_t> out;
+  T3D_HD void operator()(int x, int y) const {
+    std::uint8_t v = own(x, y);
+    if (!is_unknown(v))
+      for (int i = 0; i < count; ++i)
+        if (is_unknown(other[i](x, y))) v = 128;
+    out(x, y) = v;
+  }
+};
+
 // Constraint of a variable: lambda on known pixels (D), right-hand side lambda * beta.
 T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, const SolveParams& p,
                                        int local, double* d, double* rhs, double* x0) {
