@@ -64,6 +64,11 @@ void temporal(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}
   state.counters["plan_ms"] = tm.last_plan_ms();
   state.counters["windows_ms"] = tm.stats().windows_ms;
   state.counters["cg_ms"] = tm.stats().cg_ms;
+  if (d == Device::CUDA) {
+    state.counters["slowest_us"] = tm.stats().slowest_block_us;
+    state.counters["slowest_vars"] = tm.stats().slowest_block_vars;
+    state.counters["slowest_iter"] = tm.stats().slowest_block_iterations;
+  }
 }
 
 // The host part of a temporal matting frame: partition of the trimap and the block plan.
@@ -90,10 +95,10 @@ T3D_BENCH_REGISTER(matting)() {
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
                                  [](benchmark::State& s) {
-                                   temporal(s, Device::CUDA, {int(s.range(0)), int(s.range(1))});
+                                   temporal(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), int(s.range(2)), 1024});
                                  })
-        ->ArgsProduct({{128, 256, 512}, {2048, 3072, 4608, 6144}})
-        ->ArgNames({"threads", "shared_vars"})
+        ->ArgsProduct({{256, 512}, {4608, 6144}, {0, 8, 24, 48}})
+        ->ArgNames({"threads", "shared_vars", "big_blocks"})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", temporal_plan)

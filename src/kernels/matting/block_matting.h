@@ -32,6 +32,10 @@ struct BlockSolveStats {
   // the CG of all blocks. CUDA: device time between events; CPU: wall clock.
   double windows_ms = 0;
   double cg_ms = 0;
+  // CUDA only: the block whose CG took longest (device clock), its variables and iterations.
+  double slowest_block_us = 0;
+  int slowest_block_vars = 0;
+  int slowest_block_iterations = 0;
 };
 
 // Launch shape of the CUDA block CG (tuning; results do not depend on it beyond summation order).
@@ -41,6 +45,10 @@ struct CudaCgLaunch {
   // (72 KB) lets three blocks share a multiprocessor, so a 640x480 frame's ~280 blocks run in one
   // wave on a 132-SM H100; larger blocks use global memory.
   int shared_vars = 4608;
+  // The `big_blocks` largest blocks in a launch of their own with `big_threads` threads (up to
+  // 1024), concurrent with the rest (0: one launch for all).
+  int big_blocks = 0;
+  int big_threads = 1024;
 };
 
 class BlockMattingSolver {

@@ -41,6 +41,12 @@ __device__ void block_sum(double (&v)[N], double* red) {
   __syncthreads();
 }
 
+__device__ inline unsigned long long global_ns() {
+  unsigned long long t;
+  asm volatile("mov.u64 %0, %globaltimer;" : "=l"(t));
+  return t;
+}
+
 struct Vecs {
   double *x, *d, *b, *r, *dinv, *p, *ap;  // num_vars each, by global variable index
 };
@@ -81,15 +87,20 @@ __device__ void window_products(const BlockDesc& blk, const WindowData& wd, cons
   }
 }
 
+constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, time (us)
+
 // One thread block per image block; blocks are taken largest first (`order`) so that the big
 // systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d and
 // dinv in global memory (only p and A p, which the window products gather and scatter, are in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
-__global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
-                          WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
+template <int MaxThreads>
+__global__ void __launch_bounds__(MaxThreads)
+    cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params, WindowData wd,
+              Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
   extern __shared__ double smem[];
   __shared__ double red[3 * 32];
+  const unsigned long long t_start = global_ns();
   const int bi = order[blockIdx.x];
   const BlockDesc blk = blocks[bi];
   const int n = frames.count * blk.ew * blk.eh;
@@ -175,8 +186,9 @@ __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames fram
   }
   for (int k = threadIdx.x; k < blk.rw * blk.rh; k += blockDim.x) write_block_pixel(blk, frames, v.x, alpha, k);
   if (threadIdx.x == 0) {
-    stats[2 * bi] = st.iter;
-    stats[2 * bi + 1] = st.relative_residual();
+    stats[kBlockStats * bi] = st.iter;
+    stats[kBlockStats * bi + 1] = st.relative_residual();
+    stats[kBlockStats * bi + 2] = double(global_ns() - t_start) * 1e-3;  // us
   }
 }
 
@@ -211,32 +223,60 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
   if (nb == 0) return;
-  cudaEvent_t ev[3];
-  for (cudaEvent_t& e : ev) T3D_CUDA_CHECK(cudaEventCreate(&e));
-  T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
-  build_block_windows(plan, frames, params, ws);
-  T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
+  // (Uploaded before the first launch: a pageable copy between launches would stall the host.)
   std::vector<int> order(nb);
   for (int b = 0; b < nb; ++b) order[b] = b;
   auto size_of = [&](int b) { return plan.blocks[b].ew * plan.blocks[b].eh; };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size_of(a) > size_of(b); });
   ws.order.upload(order);
+  cudaEvent_t ev[3];
+  for (cudaEvent_t& e : ev) T3D_CUDA_CHECK(cudaEventCreate(&e));
+  T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
+  build_block_windows(plan, frames, params, ws);
+  T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
   int max_shared = 0;  // the largest block that keeps p and A p in shared memory
   for (const BlockDesc& b : plan.blocks)
     if (frames.count * b.ew * b.eh <= launch.shared_vars)
       max_shared = std::max(max_shared, frames.count * b.ew * b.eh);
   ws.vecs.reserve(nv * 7);
-  ws.residuals.reserve(std::size_t(nb) * 2);
+  ws.residuals.reserve(std::size_t(nb) * kBlockStats);
   double* base = ws.vecs.ptr;
   const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv, base + 4 * nv, base + 5 * nv, base + 6 * nv};
   const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr};
   const int smem = int(2 * max_shared * sizeof(double));
-  T3D_CUDA_CHECK(cudaFuncSetAttribute(cg_kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
-  cg_kernel<<<nb, launch.threads, smem>>>(ws.blocks.ptr, ws.order.ptr, frames, params, wd, v, alpha,
-                                          ws.residuals.ptr, launch.shared_vars);
-  T3D_CUDA_CHECK(cudaGetLastError());
+  // Launches the blocks order[first .. first + count) with `threads` threads on `stream`.
+  auto launch_cg = [&](int first, int count, int threads, cudaStream_t stream) {
+    if (count <= 0) return;
+    auto kernel = threads > 512 ? cg_kernel<1024> : cg_kernel<512>;
+    T3D_CUDA_CHECK(cudaFuncSetAttribute(kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
+    kernel<<<count, threads, smem, stream>>>(ws.blocks.ptr, ws.order.ptr + first, frames, params, wd, v, alpha,
+                                             ws.residuals.ptr, launch.shared_vars);
+    T3D_CUDA_CHECK(cudaGetLastError());
+  };
+  const int big = std::min(launch.big_blocks, nb);
+  if (big == 0) {
+    launch_cg(0, nb, launch.threads, cudaStreamLegacy);
+  } else {
+    // Two concurrent launches on streams of their own, ordered after the windows and before
+    // everything that follows on the default stream.
+    if (!ws.streams[0])
+      for (cudaStream_t& st : ws.streams) T3D_CUDA_CHECK(cudaStreamCreateWithFlags(&st, cudaStreamNonBlocking));
+    cudaEvent_t ready, done[2];
+    T3D_CUDA_CHECK(cudaEventCreateWithFlags(&ready, cudaEventDisableTiming));
+    for (cudaEvent_t& e : done) T3D_CUDA_CHECK(cudaEventCreateWithFlags(&e, cudaEventDisableTiming));
+    T3D_CUDA_CHECK(cudaEventRecord(ready, cudaStreamLegacy));
+    for (cudaStream_t st : ws.streams) T3D_CUDA_CHECK(cudaStreamWaitEvent(st, ready, 0));
+    launch_cg(0, big, launch.big_threads, ws.streams[0]);
+    launch_cg(big, nb - big, launch.threads, ws.streams[1]);
+    for (int i = 0; i < 2; ++i) {
+      T3D_CUDA_CHECK(cudaEventRecord(done[i], ws.streams[i]));
+      T3D_CUDA_CHECK(cudaStreamWaitEvent(cudaStreamLegacy, done[i], 0));
+    }
+    T3D_CUDA_CHECK(cudaEventDestroy(ready));
+    for (cudaEvent_t e : done) T3D_CUDA_CHECK(cudaEventDestroy(e));
+  }
   T3D_CUDA_CHECK(cudaEventRecord(ev[2]));
-  std::vector<double> st(std::size_t(nb) * 2);
+  std::vector<double> st(std::size_t(nb) * kBlockStats);
   T3D_CUDA_CHECK(cudaMemcpy(st.data(), ws.residuals.ptr, st.size() * sizeof(double), cudaMemcpyDeviceToHost));
   float ms[2];
   T3D_CUDA_CHECK(cudaEventElapsedTime(&ms[0], ev[0], ev[1]));
@@ -246,9 +286,16 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   stats.cg_ms = ms[1];
   stats.max_iterations = 0;
   stats.max_rel_residual = 0;
+  stats.slowest_block_us = -1;
   for (int b = 0; b < nb; ++b) {
-    stats.max_iterations = std::max(stats.max_iterations, int(st[2 * b]));
-    stats.max_rel_residual = std::max(stats.max_rel_residual, st[2 * b + 1]);
+    const double* sb = &st[std::size_t(kBlockStats) * b];
+    stats.max_iterations = std::max(stats.max_iterations, int(sb[0]));
+    stats.max_rel_residual = std::max(stats.max_rel_residual, sb[1]);
+    if (sb[2] > stats.slowest_block_us) {
+      stats.slowest_block_us = sb[2];
+      stats.slowest_block_vars = frames.count * plan.blocks[b].ew * plan.blocks[b].eh;
+      stats.slowest_block_iterations = int(sb[0]);
+    }
   }
 }
 

@@ -61,7 +61,15 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<double> vecs;      // x, d, b, r, dinv, p, ap (num_vars each; p, ap used by blocks
                             // too large for shared memory)
   DevBuf<double> residuals; // per block: CG iterations, relative residual
+  cudaStream_t streams[2] = {nullptr, nullptr};  // CudaCgLaunch::big_blocks launches
   int num_vars = 0;
+  CudaWorkspace() = default;
+  CudaWorkspace(const CudaWorkspace&) = delete;
+  CudaWorkspace& operator=(const CudaWorkspace&) = delete;
+  ~CudaWorkspace() {
+    for (cudaStream_t s : streams)
+      if (s) cudaStreamDestroy(s);
+  }
 };
 
 namespace cuda {
