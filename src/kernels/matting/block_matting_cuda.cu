@@ -94,10 +94,9 @@ constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, 
 // dinv in global memory (only p and A p, which the window products gather and scatter, are in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
-template <int MaxThreads>
-__global__ void __launch_bounds__(MaxThreads)
-    cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params, WindowData wd,
-              Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
+__device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* order, Frames frames,
+                                         SolveParams params, WindowData wd, Vecs v, ImageView<float> alpha,
+                                         double* stats, int shared_vars) {
   extern __shared__ double smem[];
   __shared__ double red[3 * 32];
   const unsigned long long t_start = global_ns();
@@ -192,6 +191,20 @@ __global__ void __launch_bounds__(MaxThreads)
   }
 }
 
+// Unbounded registers (72 at 512 threads: one block per multiprocessor, which the measured
+// launch sweep found fastest, since the frame's time is that of its slowest block) ...
+__global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+                          WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
+  cg_block(blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+}
+
+// ... and a variant that fits 1024 threads (64 registers) for CudaCgLaunch::big_threads > 512.
+__global__ void __launch_bounds__(1024)
+    cg_kernel_1024(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params, WindowData wd,
+                   Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
+  cg_block(blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+}
+
 }  // namespace
 
 namespace cuda {
@@ -247,7 +260,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   // Launches the blocks order[first .. first + count) with `threads` threads on `stream`.
   auto launch_cg = [&](int first, int count, int threads, cudaStream_t stream) {
     if (count <= 0) return;
-    auto kernel = threads > 512 ? cg_kernel<1024> : cg_kernel<512>;
+    auto kernel = threads > 512 ? cg_kernel_1024 : cg_kernel;
     T3D_CUDA_CHECK(cudaFuncSetAttribute(kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
     kernel<<<count, threads, smem, stream>>>(ws.blocks.ptr, ws.order.ptr + first, frames, params, wd, v, alpha,
                                              ws.residuals.ptr, launch.shared_vars);
