@@ -191,8 +191,10 @@ __device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* ord
   }
 }
 
-// Unbounded registers (72 at 512 threads: one block per multiprocessor, which the measured
-// launch sweep found fastest, since the frame's time is that of its slowest block) ...
+// Unbounded registers: 72, so at 512 threads one block per multiprocessor. A frame's CG time is
+// that of its slowest block, which runs faster alone on its multiprocessor: measured on the H100,
+// CG 2.0 ms per frame like this (ab1ada0..11d9b36) against 3.5 ms with __launch_bounds__(512)
+// (64 registers, two blocks per multiprocessor; adce42f) ...
 __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
   cg_block(blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
