@@ -63,13 +63,6 @@ find_package(CLI11 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS graph)
 find_package(Threads REQUIRED)
 
-# Git commit and build configuration for --version and result files.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TELE3D_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TELE3D_GIT_COMMIT)
-  set(TELE3D_GIT_COMMIT unknown)
-endif()
-
 add_subdirectory(src)
 add_subdirectory(datasets)
 add_subdirectory(tools)

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/build_commit_generated.h"
 #include "core/build_info_generated.h"
 #include "core/device.h"
 
