@@ -2,10 +2,10 @@
 //  1. pixel_knn_kernel (a warp per 32 pixels) searches the KNN neighbours of every unknown pixel
 //     over the whole image; pixel_windows_kernel, one thread per (frame, pixel), builds the
 //     coefficients (and temporal prior) of its KNN window and, where its 3x3 window touches an
-//     unknown, that window's coefficients. These are
-//     the windows of every block whose rectangle does not cut them, so each is built once although
-//     the blocks' extended rectangles overlap (a pixel lies in ~3 of them), and the pool of
-//     distinct coefficients stays small enough for the L2 cache during the CG.
+//     unknown, that window's coefficients. These are the windows of every block that does not
+//     change them, so each is built once although the blocks' extended rectangles overlap (a
+//     pixel lies in ~3 of them), and the pool of distinct coefficients stays small enough for the
+//     L2 cache during the CG.
 //  2. enumerate_windows_kernel, one thread block per image block: the block's windows in
 //     build_block_plan's order (per frame: 3x3 windows in scan order, then KNN windows), by an
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
@@ -13,8 +13,8 @@
 //     (knn_cache_valid), is only queued there;
 //  3. cut_knn_kernel, one warp per queued window, searches inside the block, and
 //     cut_windows_kernel builds the window's own pool entry from it, exactly as build_window does
-//     on the CPU. (Searching them inside step 2 left
-//     most threads of a block waiting at its barriers for the few with a cut window.)
+//     on the CPU. (Searching them inside step 2 left most threads of a block waiting at its
+//     barriers for the few with a cut window.)
 #include "kernels/matting/block_matting_cuda.cuh"
 #include "kernels/matting/knn_warp_cuda.cuh"
 
