@@ -78,7 +78,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
       for (int s = 0; s < 3; ++s)
         if (s != t) others[n++] = tri[s];
       tri_union[t] = Image<std::uint8_t>(W, H, device);
-      union_unknown_band(tri[t], others, n, tri_union[t].view(), device);
+      band_union(tri[t], others, n, tri_union[t].view(), device);
     }
     for (int t = 0; t < 3; ++t)
       if (!tri_union[t].empty()) tri[t] = tri_union[t].cview();

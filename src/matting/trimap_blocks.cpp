@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kernels/matting/block_matting.h"
 #include "kernels/matting/matting_impl.h"
 
 namespace t3d {
@@ -52,11 +51,6 @@ std::vector<BlockRect> partition_trimap(ImageView<const std::uint8_t> trimap,
       split(trimap, {x, y, std::min(bw, trimap.width - x), std::min(bh, trimap.height - y)},
             opt.max_unknowns, out);
   return out;
-}
-
-void union_unknown_band(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others,
-                        int count, ImageView<std::uint8_t> out, Device device) {
-  band_union(own, others, count, out, device);
 }
 
 }  // namespace t3d

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/device.h"
 #include "core/image_view.h"
 
 namespace t3d {
@@ -29,11 +28,5 @@ void scaled_block_size(int width, int height, const PartitionOptions& opt, int& 
 // a dimension is split only in the other; a 1x1 block is never split.
 std::vector<BlockRect> partition_trimap(ImageView<const std::uint8_t> trimap,
                                         const PartitionOptions& opt = {});
-
-// out(x, y) = 128 where own(x, y) is known but some others[i](x, y) is unknown; own(x, y)
-// elsewhere (the union of the unknown bands, known labels kept outside it). All same size, count
-// 0..2, views on `device`.
-void union_unknown_band(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others,
-                        int count, ImageView<std::uint8_t> out, Device device = Device::CPU);
 
 }  // namespace t3d

@@ -134,3 +134,53 @@ TEST(MattingLaplacian, WeightedWindowIsTheWeightedColourLineFit) {
       for (int j = 0; j < kWin; ++j) EXPECT_NEAR(coef[tri_index(i, j)], ref(i, j), 1e-7) << eps;
   }
 }
+
+// knn_cache_valid's claim: where the image-wide neighbours of a pixel all lie in a smaller
+// search rectangle, the search in that rectangle returns exactly them (same order, ties
+// included). Checked against the direct search on random rectangles, with few grey levels so
+// that equal distances (the tie rule) are common.
+TEST(MattingLaplacian, CachedNeighboursEqualTheSearchInACutRectangle) {
+  const int W = 24, H = 20;
+  Image<Rgb8> c[3];
+  for (int t = 0; t < 3; ++t) {
+    c[t] = random_image(W, H, 40 + t);
+    for (std::size_t i = 0; i < c[t].size(); ++i) {
+      Rgb8& v = c[t].data()[i];
+      v = {std::uint8_t(v.r % 3), std::uint8_t(v.g % 2), std::uint8_t(v.b % 2)};
+    }
+  }
+  Frames f{};
+  for (int t = 0; t < 3; ++t) f.color[t] = c[t].cview();
+  f.count = 3;
+  f.current = 1;
+  SolveParams p;
+  p.knn = 8;
+  p.search_radius = 3;
+  std::mt19937 rng(7);
+  int valid = 0, invalid = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int t = int(rng() % 3), x = int(rng() % W), y = int(rng() % H);
+    int x0, x1, y0, y1;
+    knn_rect(p, nullptr, W, H, x, y, x0, x1, y0, y1);
+    KnnHits full{};
+    knn_search(f, p, t, x, y, x0, x1, y0, y1, full);
+    // A random sub-rectangle that still holds the pixel.
+    const int cx0 = x0 + int(rng() % (x - x0 + 1)), cx1 = x + int(rng() % (x1 - x + 1));
+    const int cy0 = y0 + int(rng() % (y - y0 + 1)), cy1 = y + int(rng() % (y1 - y + 1));
+    if (!knn_cache_valid(full, cx0, cx1, cy0, cy1)) {
+      ++invalid;
+      continue;
+    }
+    ++valid;
+    KnnHits cut{};
+    knn_search(f, p, t, x, y, cx0, cx1, cy0, cy1, cut);
+    ASSERT_EQ(cut.count, full.count) << trial;
+    for (int i = 0; i < full.count; ++i) {
+      ASSERT_EQ(cut.x[i], full.x[i]) << trial << " #" << i;
+      ASSERT_EQ(cut.y[i], full.y[i]) << trial << " #" << i;
+      ASSERT_EQ(cut.t[i], full.t[i]) << trial << " #" << i;
+    }
+  }
+  EXPECT_GT(valid, 100);    // both cases occur, so the check above ran
+  EXPECT_GT(invalid, 100);
+}

@@ -3,6 +3,7 @@
 
 #include "core/image.h"
 #include "device_test.h"
+#include "kernels/matting/block_matting.h"
 #include "matting/trimap_blocks.h"
 
 using namespace t3d;
@@ -90,7 +91,7 @@ TEST_P(BandUnionTest, ContainsEveryFramesBandAndKeepsKnownLabels) {
   const Image<std::uint8_t> own_d = on_device(own), a_d = on_device(a), b_d = on_device(b);
   Image<std::uint8_t> out_d(W, H, device());
   const ImageView<const std::uint8_t> others[2] = {a_d.cview(), b_d.cview()};
-  union_unknown_band(own_d.cview(), others, 2, out_d.view(), device());
+  band_union(own_d.cview(), others, 2, out_d.view(), device());
   out = out_d.to(Device::CPU);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -106,7 +107,7 @@ TEST_P(BandUnionTest, ContainsEveryFramesBandAndKeepsKnownLabels) {
     }
   Image<std::uint8_t> small(W - 1, H, device());
   const ImageView<const std::uint8_t> bad[1] = {small.cview()};
-  EXPECT_THROW(union_unknown_band(own_d.cview(), bad, 1, out_d.view(), device()), std::invalid_argument);
+  EXPECT_THROW(band_union(own_d.cview(), bad, 1, out_d.view(), device()), std::invalid_argument);
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(BandUnionTest);

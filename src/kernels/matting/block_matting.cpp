@@ -32,11 +32,11 @@ void band_union(ImageView<const std::uint8_t> own, const ImageView<const std::ui
   kernels::matting::BandUnion k{own, {}, count, out};
   for (int i = 0; i < count; ++i) {
     if (others[i].width != own.width || others[i].height != own.height)
-      throw std::invalid_argument("union_unknown_band: trimaps of different sizes");
+      throw std::invalid_argument("band_union: trimaps of different sizes");
     k.other[i] = others[i];
   }
   if (out.width != own.width || out.height != own.height)
-    throw std::invalid_argument("union_unknown_band: output of a different size");
+    throw std::invalid_argument("band_union: output of a different size");
   T3D_DISPATCH(device, band_union, k);
 }
 

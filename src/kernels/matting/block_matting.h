@@ -85,7 +85,9 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device);
 // alpha = 1 where trimap is 255, else 0, on `device` (same size).
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device);
 
-// BandUnion (matting_impl.h) of own and others[0..count-1] (count 0..2) into out, on `device`.
+// out = own with 128 where own is known but one of others[0..count-1] (count 0..2) is unknown:
+// the union of the unknown bands, known labels kept outside it (BandUnion, matting_impl.h), on
+// `device`. All the same size (std::invalid_argument otherwise).
 void band_union(ImageView<const std::uint8_t> own, const ImageView<const std::uint8_t>* others, int count,
                 ImageView<std::uint8_t> out, Device device);
 
