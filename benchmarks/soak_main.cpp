@@ -5,9 +5,14 @@
 // each frame is uploaded, runs stages 1-3 and temporal matting (previous, current, next frame),
 // and its alpha is downloaded. Writes the soak JSON of src/matting/soak.h.
 //   tele3d_soak [--scene actor-1] [--loop-frames 120] [--frames 100000] [--backend cuda]
-//               [--every N] [--warmup 0.1] [--width 640 --height 480] --json FILE
+//               [--every N] [--warmup 0.1] [--width 640 --height 480] [--time-stages] --json FILE
+// The JSON's "profile" gives where a frame's time goes (means over the matted frames after
+// background learning): the matting call's wall time, its host plan / window / CG parts and the
+// problem size; with --time-stages also stages 1-3 (each stage then synchronises the device,
+// which the plain run does not).
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <deque>
 #include <fstream>
 #include <iostream>
@@ -26,6 +31,35 @@ struct Args {
   std::string scene = "actor-1", json, backend = "cuda";
   int loop_frames = 120, frames = 100000, every = 0, width = 640, height = 480;
   double warmup = 0.1;
+  bool time_stages = false;
+};
+
+// Sums over the matted frames (after background learning) of the temporal matting call's parts (see the header comment).
+struct MattingProfile {
+  double wall_ms = 0, plan_ms = 0, windows_ms = 0, cg_ms = 0, vars = 0, blocks = 0, iterations = 0;
+  double slowest_block_us = 0, slowest_block_vars = 0;
+  int frames = 0;
+  void add(const TemporalMatting& tm, double wall) {
+    const BlockSolveStats& st = tm.stats();
+    wall_ms += wall, plan_ms += tm.last_plan_ms(), windows_ms += st.windows_ms, cg_ms += st.cg_ms;
+    vars += tm.last_plan().num_vars, blocks += double(tm.last_plan().blocks.size());
+    iterations += st.max_iterations, slowest_block_us += st.slowest_block_us;
+    slowest_block_vars += st.slowest_block_vars;
+    ++frames;
+  }
+  nlohmann::json json(const matting::StageTimes& stages) const {
+    const double n = std::max(1, frames), ns = std::max(1, stages.frames);
+    nlohmann::json j = {{"matted_frames", frames},        {"matting_wall_ms", wall_ms / n},
+                        {"matting_plan_ms", plan_ms / n}, {"matting_windows_ms", windows_ms / n},
+                        {"matting_cg_ms", cg_ms / n},     {"unknown_vars", vars / n},
+                        {"blocks", blocks / n},           {"max_cg_iterations", iterations / n},
+                        {"slowest_block_us", slowest_block_us / n},
+                        {"slowest_block_vars", slowest_block_vars / n}};
+    if (stages.frames > 0)
+      j["stages_ms"] = {{"upload", stages.upload / ns}, {"background", stages.background / ns},
+                        {"preprocess", stages.preprocess / ns}, {"trimap", stages.trimap / ns}};
+    return j;
+  }
 };
 
 // Stages 1-3 result plus the frame's colour, both on the device, waiting for matting.
@@ -55,18 +89,23 @@ int run(const Args& a) {
   std::cerr << "tele3d_soak: " << info.frames << " loop frames of " << a.scene << " generated\n";
   matting::ForegroundOptions fo;
   fo.device = device;
+  fo.time_stages = a.time_stages;
   matting::ForegroundPipeline pipeline(info, fo);
   TemporalMatting tm;
   const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
   SoakRecorder rec(every);
   std::deque<Pending> q;  // frames t-1, t, t+1 once full
   int matted = 0;
+  MattingProfile profile;
   auto matte = [&](const Pending* prev, const Pending& cur, const Pending* next) {
+    const auto t0 = std::chrono::steady_clock::now();
     const MatteFrame p = prev ? MatteFrame{&prev->color, &prev->fg.trimap} : MatteFrame{};
     const MatteFrame n = next ? MatteFrame{&next->color, &next->fg.trimap} : MatteFrame{};
     const Image<float> alpha = tm.process(p, {&cur.color, &cur.fg.trimap}, n, device);
     const Image<float> host = alpha.to(Device::CPU);  // the output leaves the device
     ++matted;
+    if (!cur.fg.background_frame)  // background-learning frames have nothing to matte
+      profile.add(tm, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   };
   auto add = [&](matting::ForegroundResult&& r, const Frame& src) {
     q.push_back({std::move(r), src.color.to(device)});
@@ -106,6 +145,7 @@ int run(const Args& a) {
   j["method"] = "temporal";
   j["backend"] = to_string(device);
   j["every"] = every;
+  j["profile"] = profile.json(pipeline.times());
   if (!a.json.empty()) std::ofstream(a.json) << j.dump(2) << '\n';
   std::cout << "tele3d_soak: " << a.frames << " frames, " << s.ms_per_frame_mean
             << " ms/frame after warm-up, RSS " << s.rss_warm << " -> " << s.rss_end << " MiB ("
@@ -125,6 +165,7 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", a.warmup, "fraction of frames excluded as warm-up (default 0.1)");
   app.add_option("--width", a.width, "frame width (default 640)");
   app.add_option("--height", a.height, "frame height (default 480)");
+  app.add_flag("--time-stages", a.time_stages, "time stages 1-3 too (synchronises after each)");
   app.add_option("--json", a.json, "result file");
   CLI11_PARSE(app, argc, argv);
   try {
