@@ -9,6 +9,7 @@ add_executable(tele3d_bench
   bench_synth.cpp
   bench_matting.cpp
   bench_foreground.cpp
+  bench_pipeline.cpp
 )
 target_include_directories(tele3d_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tele3d_bench PRIVATE tele3d_kernels benchmark::benchmark benchmark::benchmark_main)

@@ -12,17 +12,14 @@
 // which the plain run does not).
 #include <CLI/CLI.hpp>
 
-#include <chrono>
-#include <deque>
 #include <fstream>
 #include <iostream>
 
 #include "core/device.h"
 #include "core/errors.h"
 #include "datasets/generator.h"
-#include "matting/foreground_pipeline.h"
+#include "matting/online_matting.h"
 #include "matting/soak.h"
-#include "matting/temporal_matting.h"
 
 namespace {
 using namespace t3d;
@@ -34,24 +31,24 @@ struct Args {
   bool time_stages = false;
 };
 
-// Sums over the matted frames (after background learning) of the temporal matting call's parts (see the header comment).
+// Sums over the matted frames (after background learning) of the matting call's parts.
 struct MattingProfile {
   double wall_ms = 0, plan_ms = 0, windows_ms = 0, cg_ms = 0, vars = 0, blocks = 0, iterations = 0;
   double slowest_block_us = 0, slowest_block_vars = 0;
   int frames = 0;
-  void add(const TemporalMatting& tm, double wall) {
-    const BlockSolveStats& st = tm.stats();
-    wall_ms += wall, plan_ms += tm.last_plan_ms(), windows_ms += st.windows_ms, cg_ms += st.cg_ms;
-    vars += tm.last_plan().num_vars, blocks += double(tm.last_plan().blocks.size());
-    iterations += st.max_iterations, slowest_block_us += st.slowest_block_us;
-    slowest_block_vars += st.slowest_block_vars;
+  void add(const matting::OnlineAlpha& a) {
+    if (a.background_frame) return;  // background-learning frames have nothing to matte
+    wall_ms += a.matting_ms, plan_ms += a.plan_ms, windows_ms += a.solve.windows_ms;
+    cg_ms += a.solve.cg_ms, vars += a.vars, blocks += a.blocks;
+    iterations += a.solve.max_iterations, slowest_block_us += a.solve.slowest_block_us;
+    slowest_block_vars += a.solve.slowest_block_vars;
     ++frames;
   }
   nlohmann::json json(const matting::StageTimes& stages) const {
     const double n = std::max(1, frames), ns = std::max(1, stages.frames);
     nlohmann::json j = {{"matted_frames", frames},        {"matting_wall_ms", wall_ms / n},
                         {"matting_plan_ms", plan_ms / n}, {"matting_windows_ms", windows_ms / n},
-                        {"matting_cg_ms", cg_ms / n},     {"unknown_vars", vars / n},
+                        {"matting_cg_ms", cg_ms / n},     {"vars", vars / n},
                         {"blocks", blocks / n},           {"max_cg_iterations", iterations / n},
                         {"slowest_block_us", slowest_block_us / n},
                         {"slowest_block_vars", slowest_block_vars / n}};
@@ -60,12 +57,6 @@ struct MattingProfile {
                         {"preprocess", stages.preprocess / ns}, {"trimap", stages.trimap / ns}};
     return j;
   }
-};
-
-// Stages 1-3 result plus the frame's colour, both on the device, waiting for matting.
-struct Pending {
-  matting::ForegroundResult fg;
-  Image<Rgb8> color;
 };
 
 int run(const Args& a) {
@@ -90,30 +81,13 @@ int run(const Args& a) {
   matting::ForegroundOptions fo;
   fo.device = device;
   fo.time_stages = a.time_stages;
-  matting::ForegroundPipeline pipeline(info, fo);
-  TemporalMatting tm;
+  matting::OnlineMatting online(info, fo);
   const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
   SoakRecorder rec(every);
-  std::deque<Pending> q;  // frames t-1, t, t+1 once full
   int matted = 0;
   MattingProfile profile;
-  auto matte = [&](const Pending* prev, const Pending& cur, const Pending* next) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const MatteFrame p = prev ? MatteFrame{&prev->color, &prev->fg.trimap} : MatteFrame{};
-    const MatteFrame n = next ? MatteFrame{&next->color, &next->fg.trimap} : MatteFrame{};
-    const Image<float> alpha = tm.process(p, {&cur.color, &cur.fg.trimap}, n, device);
-    const Image<float> host = alpha.to(Device::CPU);  // the output leaves the device
-    ++matted;
-    if (!cur.fg.background_frame)  // background-learning frames have nothing to matte
-      profile.add(tm, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  };
-  auto add = [&](matting::ForegroundResult&& r, const Frame& src) {
-    q.push_back({std::move(r), src.color.to(device)});
-    if (q.size() == 2 && matted == 0) matte(nullptr, q[0], &q[1]);
-    if (q.size() == 3) {
-      matte(&q[0], q[1], &q[2]);
-      q.pop_front();
-    }
+  auto count = [&](const std::vector<matting::OnlineAlpha>& alphas) {
+    for (const auto& al : alphas) profile.add(al), ++matted;
   };
   const double dt = info.fps > 0 ? 1.0 / info.fps : 1.0 / 30.0;
   for (int i = 0; i < a.frames; ++i) {
@@ -124,17 +98,13 @@ int run(const Args& a) {
     f.depth_scale = src.depth_scale;
     f.index = i;
     f.timestamp = i * dt;
-    if (auto r = pipeline.push(f)) add(std::move(*r), video[replay_source(i - 1, info.frames)]);
+    count(online.push(f));
     const bool last = i + 1 == a.frames;
-    if (last) {
-      if (auto r = pipeline.flush()) add(std::move(*r), src);
-      if (q.size() == 2) matte(&q[0], q[1], nullptr);
-      else if (q.size() == 1) matte(nullptr, q[0], nullptr);
-    }
+    if (last) count(online.flush());
     rec.frame_done(i, last);
     if ((i + 1) % (every * 20) == 0) std::cerr << "  " << i + 1 << " frames\n";
   }
-  const SoakSummary s = rec.summarize(a.warmup, pipeline.background_frames());
+  const SoakSummary s = rec.summarize(a.warmup, online.foreground().background_frames());
   nlohmann::json j = soak_json(s, rec.windows(), a.frames, matted);
   j["task"] = "bench_soak";
   j["tool"] = "tele3d_soak";
@@ -145,7 +115,7 @@ int run(const Args& a) {
   j["method"] = "temporal";
   j["backend"] = to_string(device);
   j["every"] = every;
-  j["profile"] = profile.json(pipeline.times());
+  j["profile"] = profile.json(online.foreground().times());
   if (!a.json.empty()) std::ofstream(a.json) << j.dump(2) << '\n';
   std::cout << "tele3d_soak: " << a.frames << " frames, " << s.ms_per_frame_mean
             << " ms/frame after warm-up, RSS " << s.rss_warm << " -> " << s.rss_end << " MiB ("

@@ -431,6 +431,21 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
   t41 << "| online total (stages 2-4) | " << fmt(cpu_online, 4) << " | " << fmt(1000.0 / cpu_online, 4)
       << " | " << (gpu_all ? fmt(gpu_online, 4) : "not measured on this machine") << " | "
       << (gpu_all ? fmt(1000.0 / gpu_online, 4) : "-") << " |\n";
+  // The stage rows' CUDA figures come from simpler synthetic scenes; this row times all four
+  // stages as one loop on actor-1 frames (benchmarks/bench_pipeline.cpp). CPU: this run's
+  // stages 1-4 on the same sequence.
+  {
+    const std::string bench = "pipeline/online_actor1_640x480";
+    const double cpu_all = cpu_online + stages[0].cpu_ms;
+    const bool have = gpu["ms"].contains(bench);
+    const double g = have ? gpu["ms"][bench].get<double>() : std::numeric_limits<double>::quiet_NaN();
+    t41 << "| whole pipeline on actor-1 frames (stages 1-4, one loop, transfers) | " << fmt(cpu_all, 4)
+        << " | " << fmt(1000.0 / cpu_all, 4) << " | " << (have ? fmt(g, 4) : "not measured on this machine")
+        << " | " << (have ? fmt(1000.0 / g, 4) : "-") << " |\n";
+    table["pipeline_cpu_ms"] = cpu_all;
+    table["pipeline_cuda_ms"] = have ? json(g) : json(nullptr);
+    table["pipeline_cuda_run"] = have ? gpu["commit"][bench] : json(nullptr);
+  }
   table["online_cpu_ms"] = cpu_online;
   table["online_cuda_ms"] = gpu_all ? json(gpu_online) : json(nullptr);
   table["closed_form_cpu_ms"] = ours.ms.at("closed-form");
@@ -439,7 +454,9 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
       << "CPU: measured in this run on " << specs.front().name << " (" << st.frames
       << " frames through stages 1-3, " << ours.matted << " matted), "
       << io::environment_json().value("cpu", std::string("this machine")) << ".\n\n"
-      << t41.str() << cuda_sources(table["stages"]);
+      << t41.str() << cuda_sources(table["stages"]) << "- whole pipeline on actor-1 frames: "
+      << (table["pipeline_cuda_run"].is_string() ? table["pipeline_cuda_run"].get<std::string>()
+                                                 : std::string("not measured")) << "\n";
 
   // Fig. 4.7: input and composites over a new background (F estimate) for the last frames of
   // each evaluated sequence's first figure run (actor-1 here: three frames).

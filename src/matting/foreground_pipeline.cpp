@@ -57,6 +57,7 @@ ForegroundResult ForegroundResult::to(Device d) const {
   r.trimap = trimap.to(d);
   r.depth_filled = depth_filled.to(d);
   r.nmd_class = nmd_class.to(d);
+  if (!color.empty()) r.color = color.to(d);
   return r;
 }
 
@@ -100,6 +101,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
     StageTimer t(opt_.time_stages, d, times_.trimap);
     trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap);
   }
+  if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;
   return r;
 }

@@ -23,6 +23,7 @@ struct ForegroundOptions {
   int background_frames = -1;  // [-1, inf) background-only leading frames; -1: the sequence's
   Device device = Device::CPU;  // where the stages run (frames are uploaded there)
   bool time_stages = false;     // synchronise after each stage and accumulate its time
+  bool keep_color = false;      // the result holds the frame's colour too (a device-side copy)
 };
 
 // Everything of one frame, on the pipeline's device.
@@ -32,6 +33,7 @@ struct ForegroundResult {
   Image<std::uint8_t> mask_color, mask_depth, mask, trimap;  // 0/255; trimap 0/128/255
   Image<std::uint16_t> depth_filled;                          // raw units, NMD filled
   Image<std::uint8_t> nmd_class;                              // NmdClass per pixel
+  Image<Rgb8> color;  // the input colour, with ForegroundOptions::keep_color (else empty)
   ForegroundResult to(Device d) const;
 };
 
