@@ -3,11 +3,15 @@
 // included: each iteration uploads one frame, runs stages 1-3 and the temporal matting of the
 // frame two back, and downloads its alpha. The background is learned before the timing; the
 // timed frames replay the frames with the person back and forth. Table 4.1 (reproduce matte)
-// reports it beside the per-stage cases, whose inputs are simpler synthetic scenes.
+// reports it beside the per-stage cases, whose inputs are simpler synthetic scenes. Also temporal
+// matting alone on actor-1 trimaps, and its CUDA launch-shape sweep.
+#include <optional>
+
 #include "bench_util.h"
 #include "datasets/generator.h"
 #include "matting/online_matting.h"
 #include "matting/soak.h"
+#include "matting/temporal_matting.h"
 
 namespace {
 using namespace t3d;
@@ -67,8 +71,71 @@ void online_actor(benchmark::State& state, Device d) {
   state.counters["vars"] = vars / n;
 }
 
+// Colour and stage 1-3 trimap of the actor-1 frames with the person (CPU stages; the CUDA ones
+// give the same trimaps, tests/foreground), computed once.
+struct Clip {
+  std::vector<Image<Rgb8>> color;
+  std::vector<Image<std::uint8_t>> trimap;
+};
+const Clip& actor_clip() {
+  static const Clip c = [] {
+    const Video& v = actor_video();
+    matting::ForegroundPipeline p(v.info, {});
+    Clip r;
+    auto keep = [&](std::optional<matting::ForegroundResult>&& res) {
+      if (!res || res->background_frame) return;
+      r.color.push_back(v.frames[res->index].color.clone());
+      r.trimap.push_back(std::move(res->trimap));
+    };
+    for (const Frame& f : v.frames) keep(p.push(f));
+    keep(p.flush());
+    return r;
+  }();
+  return c;
+}
+
+// Temporal matting of actor-1 frames (device-resident inputs; the real band of stages 1-3,
+// unlike matting/temporal_640x480's ellipse), one frame per iteration in replay order, so the
+// warm start and the pull towards the previous alpha see a true previous frame, as online.
+// `launch`: the CUDA CG's launch shape.
+void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}) {
+  const Clip& h = actor_clip();
+  const int n = int(h.color.size());
+  std::vector<Image<Rgb8>> c;
+  std::vector<Image<std::uint8_t>> t;
+  for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
+  TemporalMatting tm;
+  tm.set_cuda_launch(launch);
+  double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0;
+  int step = 0;
+  for (auto _ : state) {
+    const int k = 1 + replay_source(step++, n - 2);  // interior frames: both neighbours exist
+    benchmark::DoNotOptimize(tm.process({&c[k - 1], &t[k - 1]}, {&c[k], &t[k]}, {&c[k + 1], &t[k + 1]}, d));
+    windows_ms += tm.stats().windows_ms, cg_ms += tm.stats().cg_ms, plan_ms += tm.last_plan_ms();
+    iter += tm.stats().max_iterations;
+  }
+  const double m = std::max(1, step);
+  state.counters["blocks"] = double(tm.last_plan().blocks.size());
+  state.counters["vars"] = double(tm.last_plan().num_vars);
+  state.counters["max_cg_iter"] = iter / m;  // means over the iterations from here on
+  state.counters["plan_ms"] = plan_ms / m;
+  state.counters["windows_ms"] = windows_ms / m;
+  state.counters["cg_ms"] = cg_ms / m;
+}
+
 T3D_BENCH_REGISTER(pipeline)() {
   bench::register_on_devices("pipeline/online_actor1_640x480", online_actor);
+  bench::register_on_devices("matting/temporal_actor1_640x480",
+                             [](benchmark::State& s, Device d) { temporal_actor(s, d); });
+  if (cuda_available())
+    benchmark::RegisterBenchmark("matting/temporal_actor1_cg_launch/cuda",
+                                 [](benchmark::State& s) {
+                                   temporal_actor(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), 0, 1024});
+                                 })
+        ->ArgsProduct({{256, 512}, {4608, 8192, 14336}})
+        ->ArgNames({"threads", "shared_vars"})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   return true;
 }();
 }  // namespace

@@ -12,6 +12,7 @@
 // which the plain run does not).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -35,7 +36,16 @@ struct Args {
 struct MattingProfile {
   double wall_ms = 0, plan_ms = 0, windows_ms = 0, cg_ms = 0, vars = 0, blocks = 0, iterations = 0;
   double slowest_block_us = 0, slowest_block_vars = 0;
-  int frames = 0;
+  double block_vars_median = 0, block_vars_max = 0;
+  int frames = 0, size_frames = 0;
+  // Block sizes (variables of the 3-frame sub-volume) of the plan just solved.
+  void add_sizes(const BlockPlan& plan, int frame_count) {
+    std::vector<int> v;
+    for (const auto& b : plan.blocks) v.push_back(frame_count * b.ew * b.eh);
+    if (v.empty()) return;
+    std::sort(v.begin(), v.end());
+    block_vars_median += v[v.size() / 2], block_vars_max += v.back(), ++size_frames;
+  }
   void add(const matting::OnlineAlpha& a) {
     if (a.background_frame) return;  // background-learning frames have nothing to matte
     wall_ms += a.matting_ms, plan_ms += a.plan_ms, windows_ms += a.solve.windows_ms;
@@ -51,7 +61,9 @@ struct MattingProfile {
                         {"matting_cg_ms", cg_ms / n},     {"vars", vars / n},
                         {"blocks", blocks / n},           {"max_cg_iterations", iterations / n},
                         {"slowest_block_us", slowest_block_us / n},
-                        {"slowest_block_vars", slowest_block_vars / n}};
+                        {"slowest_block_vars", slowest_block_vars / n},
+                        {"block_vars_median", block_vars_median / std::max(1, size_frames)},
+                        {"block_vars_max", block_vars_max / std::max(1, size_frames)}};
     if (stages.frames > 0)
       j["stages_ms"] = {{"upload", stages.upload / ns}, {"background", stages.background / ns},
                         {"preprocess", stages.preprocess / ns}, {"trimap", stages.trimap / ns}};
@@ -98,7 +110,9 @@ int run(const Args& a) {
     f.depth_scale = src.depth_scale;
     f.index = i;
     f.timestamp = i * dt;
-    count(online.push(f));
+    const std::vector<matting::OnlineAlpha> got = online.push(f);
+    if (got.size() == 1 && !got[0].background_frame) profile.add_sizes(online.matting().last_plan(), 3);
+    count(got);
     const bool last = i + 1 == a.frames;
     if (last) count(online.flush());
     rec.frame_done(i, last);
