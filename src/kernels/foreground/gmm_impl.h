@@ -47,6 +47,98 @@ T3D_HD inline int renormalise(G* g, int K, float wsum, float T) {
   return n_bg;
 }
 
+// Channel access of the two Gaussian types, so that one update serves both mixtures.
+T3D_HD inline float* means(GaussRgb& g) { return g.mean; }
+T3D_HD inline float* vars(GaussRgb& g) { return g.var; }
+T3D_HD inline float* means(Gauss1& g) { return &g.mean; }
+T3D_HD inline float* vars(Gauss1& g) { return &g.var; }
+
+constexpr float kGmmWeightEps = 1.1920929e-07f;  // FLT_EPSILON: weights below it are unused slots
+
+// Squared distance of x to Gaussian g and whether it matches (d2 < var_threshold * sum var);
+// diff receives x - mean per channel.
+template <int C, class G>
+T3D_HD inline bool gauss_match(G& g, const float* x, float var_threshold, float* diff) {
+  float d2 = 0.f, vsum = 0.f;
+  for (int ch = 0; ch < C; ++ch) {
+    diff[ch] = x[ch] - means(g)[ch];
+    d2 += diff[ch] * diff[ch];
+    vsum += vars(g)[ch];
+  }
+  return d2 < var_threshold * vsum;
+}
+
+// One pixel's mixture of K Gaussians of C channels (the rules at the top of this file): updates
+// the model with x (or only classifies when learning_rate is 0) and returns the mask value,
+// 255 foreground, 0 background.
+template <int C, class G>
+T3D_HD inline std::uint8_t gmm_pixel(G* g, const float* x, const GmmParams& p) {
+  const int K = p.nmixtures;
+  const float a = p.learning_rate;
+  float diff[C];
+  if (!(a > 0.f)) {  // classification only: unmatched -> foreground
+    int hit = -1;
+    for (int k = 0; k < K && g[k].weight >= kGmmWeightEps; ++k)
+      if (gauss_match<C>(g[k], x, p.var_threshold, diff)) {
+        hit = k;
+        break;
+      }
+    int n_bg = -1;
+    float cum = 0.f;
+    for (int k = 0; k < K && hit >= 0; ++k) {
+      cum += g[k].weight;
+      if (cum > p.background_ratio) {
+        n_bg = k + 1;
+        break;
+      }
+    }
+    return (hit < 0 || hit >= n_bg) ? 255 : 0;
+  }
+  float wsum = 0.f;
+  int hit = -1, k = 0;
+  for (; k < K; ++k) {
+    const float w = g[k].weight;
+    wsum += w;
+    if (w < kGmmWeightEps) break;  // unused slots follow
+    if (gauss_match<C>(g[k], x, p.var_threshold, diff)) {
+      wsum -= w;
+      g[k].weight = w + a * (1.f - w);
+      wsum += g[k].weight;  // positions after k are untouched by the bubbling below
+      float nv = 0.f;
+      for (int ch = 0; ch < C; ++ch) {
+        means(g[k])[ch] = means(g[k])[ch] + a * diff[ch];
+        float v = vars(g[k])[ch] + a * (diff[ch] * diff[ch] - vars(g[k])[ch]);
+        v = v > p.min_var ? v : p.min_var;
+        vars(g[k])[ch] = v;
+        nv += v;
+      }
+      g[k].sort_key = w / sqrt_f(nv);  // the key uses the weight before the update (as MOG)
+      int j = k;
+      while (j > 0 && g[j - 1].sort_key < g[j].sort_key) {
+        swap_gauss(g[j - 1], g[j]);
+        --j;
+      }
+      hit = j;
+      break;
+    }
+  }
+  if (hit < 0) {  // replace the weakest Gaussian (or the first unused slot) by one at x
+    k = k < K - 1 ? k : K - 1;
+    hit = k;
+    wsum += p.init_weight - g[k].weight;
+    g[k].weight = p.init_weight;
+    for (int ch = 0; ch < C; ++ch) {
+      means(g[k])[ch] = x[ch];
+      vars(g[k])[ch] = p.init_var;
+    }
+    g[k].sort_key = p.init_sort_key;
+  } else {
+    for (++k; k < K; ++k) wsum += g[k].weight;
+  }
+  const int n_bg = renormalise(g, K, wsum, p.background_ratio);
+  return hit >= n_bg ? 255 : 0;
+}
+
 // Colour mixture: model holds K Gaussians per pixel at (x*K .. x*K+K-1, y).
 struct GmmRgbUpdate {
   ImageView<const Rgb8> color;
@@ -55,89 +147,10 @@ struct GmmRgbUpdate {
   GmmParams p;
 
   T3D_HD void operator()(int x, int y) const {
-    const int K = p.nmixtures;
-    GaussRgb* g = model.row(y) + x * K;
     const Rgb8 c = color(x, y);
     const float px[3] = {float(c.r), float(c.g), float(c.b)};
-    const float a = p.learning_rate;
-
-    if (!(a > 0.f)) {  // classification only
-      int hit = -1;
-      for (int k = 0; k < K && g[k].weight >= kWeightEps; ++k) {
-        float d2 = 0.f;
-        for (int ch = 0; ch < 3; ++ch) {
-          const float d = px[ch] - g[k].mean[ch];
-          d2 += d * d;
-        }
-        if (d2 < p.var_threshold * (g[k].var[0] + g[k].var[1] + g[k].var[2])) {
-          hit = k;
-          break;
-        }
-      }
-      int n_bg = -1;
-      float cum = 0.f;
-      for (int k = 0; k < K && hit >= 0; ++k) {
-        cum += g[k].weight;
-        if (cum > p.background_ratio) {
-          n_bg = k + 1;
-          break;
-        }
-      }
-      mask(x, y) = (hit < 0 || hit >= n_bg) ? 255 : 0;
-      return;
-    }
-
-    float wsum = 0.f;
-    int hit = -1, k = 0;
-    for (; k < K; ++k) {
-      const float w = g[k].weight;
-      wsum += w;
-      if (w < kWeightEps) break;  // unused slots follow
-      float diff[3], d2 = 0.f;
-      for (int ch = 0; ch < 3; ++ch) {
-        diff[ch] = px[ch] - g[k].mean[ch];
-        d2 += diff[ch] * diff[ch];
-      }
-      const float vsum = g[k].var[0] + g[k].var[1] + g[k].var[2];
-      if (d2 < p.var_threshold * vsum) {
-        wsum -= w;
-        g[k].weight = w + a * (1.f - w);
-        wsum += g[k].weight;  // positions after k are untouched by the bubbling below
-        float nv = 0.f;
-        for (int ch = 0; ch < 3; ++ch) {
-          g[k].mean[ch] = g[k].mean[ch] + a * diff[ch];
-          float v = g[k].var[ch] + a * (diff[ch] * diff[ch] - g[k].var[ch]);
-          v = v > p.min_var ? v : p.min_var;
-          g[k].var[ch] = v;
-        }
-        nv = g[k].var[0] + g[k].var[1] + g[k].var[2];
-        g[k].sort_key = w / sqrt_f(nv);  // the key uses the weight before the update (as MOG)
-        int j = k;
-        while (j > 0 && g[j - 1].sort_key < g[j].sort_key) {
-          swap_gauss(g[j - 1], g[j]);
-          --j;
-        }
-        hit = j;
-        break;
-      }
-    }
-    if (hit < 0) {
-      k = k < K - 1 ? k : K - 1;
-      hit = k;
-      wsum += p.init_weight - g[k].weight;
-      g[k].weight = p.init_weight;
-      for (int ch = 0; ch < 3; ++ch) {
-        g[k].mean[ch] = px[ch];
-        g[k].var[ch] = p.init_var;
-      }
-      g[k].sort_key = p.init_sort_key;
-    } else {
-      for (++k; k < K; ++k) wsum += g[k].weight;
-    }
-    const int n_bg = renormalise(g, K, wsum, p.background_ratio);
-    mask(x, y) = hit >= n_bg ? 255 : 0;
+    mask(x, y) = gmm_pixel<3>(model.row(y) + x * p.nmixtures, px, p);
   }
-  static constexpr float kWeightEps = 1.1920929e-07f;  // FLT_EPSILON
 };
 
 // Depth mixture on disparity (sub-pixel units), whose noise is roughly uniform over the range.
@@ -155,74 +168,9 @@ struct GmmDepthUpdate {
       mask(x, y) = 0;
       return;
     }
-    const int K = p.nmixtures;
-    Gauss1* g = model.row(y) + x * K;
-    const float v = to_disp(raw);
-    const float a = p.learning_rate;
-
-    if (!(a > 0.f)) {
-      int hit = -1;
-      for (int k = 0; k < K && g[k].weight >= kWeightEps; ++k) {
-        const float d = v - g[k].mean;
-        if (d * d < p.var_threshold * g[k].var) {
-          hit = k;
-          break;
-        }
-      }
-      int n_bg = -1;
-      float cum = 0.f;
-      for (int k = 0; k < K && hit >= 0; ++k) {
-        cum += g[k].weight;
-        if (cum > p.background_ratio) {
-          n_bg = k + 1;
-          break;
-        }
-      }
-      mask(x, y) = (hit < 0 || hit >= n_bg) ? 255 : 0;
-      return;
-    }
-
-    float wsum = 0.f;
-    int hit = -1, k = 0;
-    for (; k < K; ++k) {
-      const float w = g[k].weight;
-      wsum += w;
-      if (w < kWeightEps) break;
-      const float d = v - g[k].mean;
-      const float d2 = d * d;
-      if (d2 < p.var_threshold * g[k].var) {
-        wsum -= w;
-        g[k].weight = w + a * (1.f - w);
-        wsum += g[k].weight;
-        g[k].mean = g[k].mean + a * d;
-        float nv = g[k].var + a * (d2 - g[k].var);
-        nv = nv > p.min_var ? nv : p.min_var;
-        g[k].var = nv;
-        g[k].sort_key = w / sqrt_f(nv);
-        int j = k;
-        while (j > 0 && g[j - 1].sort_key < g[j].sort_key) {
-          swap_gauss(g[j - 1], g[j]);
-          --j;
-        }
-        hit = j;
-        break;
-      }
-    }
-    if (hit < 0) {
-      k = k < K - 1 ? k : K - 1;
-      hit = k;
-      wsum += p.init_weight - g[k].weight;
-      g[k].weight = p.init_weight;
-      g[k].mean = v;
-      g[k].var = p.init_var;
-      g[k].sort_key = p.init_sort_key;
-    } else {
-      for (++k; k < K; ++k) wsum += g[k].weight;
-    }
-    const int n_bg = renormalise(g, K, wsum, p.background_ratio);
-    mask(x, y) = hit >= n_bg ? 255 : 0;
+    const float v[1] = {to_disp(raw)};
+    mask(x, y) = gmm_pixel<1>(model.row(y) + x * p.nmixtures, v, p);
   }
-  static constexpr float kWeightEps = 1.1920929e-07f;
 };
 
 // Colour mask pixels that are cast shadows on the background (see ColorShadowParams) become
