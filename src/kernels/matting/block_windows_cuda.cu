@@ -229,14 +229,14 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
                                 BlockMattingSolver::CudaWorkspace& ws) {
   const int nb = int(plan.blocks.size());
   std::vector<BlockDesc> blocks = plan.blocks;
-  std::size_t cap = 0;
+  std::size_t cap = 0, knn_cap = 0;  // window slots; those of KNN windows (the cut queue's bound)
   for (BlockDesc& b : blocks) {
     b.win_offset = int(cap);
     b.win_count = 0;
-    const std::size_t per_frame =
-        (plan.spatial_windows ? std::size_t(std::max(0, b.ew - 2)) * std::max(0, b.eh - 2) : 0) +
-        (plan.knn_windows ? std::size_t(b.ew) * b.eh : 0);
-    cap += per_frame * frames.count;
+    const std::size_t knn = plan.knn_windows ? std::size_t(b.ew) * b.eh * frames.count : 0;
+    cap += (plan.spatial_windows ? std::size_t(std::max(0, b.ew - 2)) * std::max(0, b.eh - 2) : 0) *
+               frames.count + knn;
+    knn_cap += knn;
   }
   ws.blocks.upload(blocks);
   ws.win_count.reserve(nb);
@@ -248,8 +248,8 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   ws.idx.reserve(cap * kWin);
   ws.coef_ref.reserve(cap);
   ws.prior.reserve(cap * 2);
-  ws.cut.reserve(cap);
-  ws.cut_hits.reserve(cap);
+  ws.cut.reserve(knn_cap);
+  ws.cut_hits.reserve(knn_cap);
   ws.cut_count.reserve(1);
   if (cap == 0) return 0;
   T3D_CUDA_CHECK(cudaMemset(ws.cut_count.ptr, 0, sizeof(int)));
