@@ -21,11 +21,12 @@ struct Video {
   std::vector<Frame> frames;
 };
 
-// 90 frames of actor-1 (its 60 background frames and 30 with the person), rendered once.
+// 120 frames of actor-1 (its 60 background frames and 60 with the person: the GPU soak's loop
+// video), rendered once.
 const Video& actor_video() {
   static const Video v = [] {
     synth::GenOptions go;
-    go.frames = 90;
+    go.frames = 120;
     auto gen = synth::make_generator("actor-1", go);
     Video r{gen->info(), std::vector<Frame>(gen->info().frames)};
     synth::RenderOptions ro;
@@ -130,10 +131,10 @@ T3D_BENCH_REGISTER(pipeline)() {
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_actor1_cg_launch/cuda",
                                  [](benchmark::State& s) {
-                                   temporal_actor(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), 0, 1024});
+                                   temporal_actor(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), int(s.range(2)), 1024});
                                  })
-        ->ArgsProduct({{256, 512}, {4608, 8192, 14336}})
-        ->ArgNames({"threads", "shared_vars"})
+        ->ArgsProduct({{512}, {4608, 9216, 14336}, {0, 8}})
+        ->ArgNames({"threads", "shared_vars", "big_blocks"})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   return true;

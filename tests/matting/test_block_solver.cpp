@@ -138,4 +138,28 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
   EXPECT_LT(worst_x, 1e-4);
 }
 
+// Every CUDA CG launch shape gives the CPU's solution: p and A p in global memory
+// (shared_vars 0), all in shared memory, and the largest blocks in a concurrent 1024-thread launch.
+TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  const Seq s = noisy_sequence(160, 120, 6.f);
+  auto solve = [&](Device d, const CudaCgLaunch& launch) {
+    TemporalMatting tm;
+    tm.set_cuda_launch(launch);
+    tm.process({&s.f[0].color, &s.f[0].trimap}, {&s.f[1].color, &s.f[1].trimap},
+               {&s.f[2].color, &s.f[2].trimap}, d);
+    return tm.last_solution();
+  };
+  const std::vector<double> ref = solve(Device::CPU, {});
+  const CudaCgLaunch shapes[] = {{512, 0, 0, 1024}, {256, 14336, 0, 1024}, {512, 14336, 3, 1024}, {128, 0, 2, 1024}};
+  for (const CudaCgLaunch& l : shapes) {
+    const std::vector<double> x = solve(Device::CUDA, l);
+    ASSERT_EQ(x.size(), ref.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - ref[i]));
+    EXPECT_LT(worst, 1e-4) << "threads " << l.threads << " shared_vars " << l.shared_vars << " big_blocks "
+                           << l.big_blocks;
+  }
+}
+
 T3D_INSTANTIATE_DEVICE_TEST(BlockSolver);
