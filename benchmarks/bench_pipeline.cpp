@@ -133,7 +133,7 @@ T3D_BENCH_REGISTER(pipeline)() {
                                  [](benchmark::State& s) {
                                    temporal_actor(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), int(s.range(2)), 1024});
                                  })
-        ->ArgsProduct({{512}, {4608, 9216, 14336}, {0, 8}})
+        ->ArgsProduct({{512}, {4608, 7168}, {0, 8}})
         ->ArgNames({"threads", "shared_vars", "big_blocks"})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

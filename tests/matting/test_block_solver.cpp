@@ -151,7 +151,7 @@ TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
     return tm.last_solution();
   };
   const std::vector<double> ref = solve(Device::CPU, {});
-  const CudaCgLaunch shapes[] = {{512, 0, 0, 1024}, {256, 14336, 0, 1024}, {512, 14336, 3, 1024}, {128, 0, 2, 1024}};
+  const CudaCgLaunch shapes[] = {{512, 0, 0, 1024}, {256, 7168, 0, 1024}, {512, 7168, 3, 1024}, {128, 0, 2, 1024}};
   for (const CudaCgLaunch& l : shapes) {
     const std::vector<double> x = solve(Device::CUDA, l);
     ASSERT_EQ(x.size(), ref.size());

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 #include "core/dispatch.h"
 
@@ -76,9 +75,8 @@ void BlockMattingSolver::solve(const BlockPlan& plan, const kernels::matting::Fr
 void BlockMattingSolver::set_cuda_launch(const CudaCgLaunch& launch) {
   if (launch.threads < 32 || launch.threads > 1024 || launch.threads % 32 != 0)
     throw std::invalid_argument("BlockMattingSolver: CUDA CG threads must be a multiple of 32 in [32, 1024]");
-  if (launch.shared_vars < 0 || launch.shared_vars > kMaxSharedVars)
-    throw std::invalid_argument("BlockMattingSolver: shared_vars must be in [0, " + std::to_string(kMaxSharedVars) +
-                                "]");
+  if (launch.shared_vars < 0 || launch.shared_vars > 7168)
+    throw std::invalid_argument("BlockMattingSolver: shared_vars must be in [0, 7168]");
   if (launch.big_blocks < 0 || launch.big_threads < 32 || launch.big_threads > 1024 || launch.big_threads % 32 != 0)
     throw std::invalid_argument("BlockMattingSolver: big_blocks >= 0, big_threads a multiple of 32 in [32, 1024]");
   launch_ = launch;

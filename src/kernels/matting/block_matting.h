@@ -39,17 +39,13 @@ struct BlockSolveStats {
 };
 
 // Launch shape of the CUDA block CG (tuning; results do not depend on it beyond summation order).
-constexpr int kMaxSharedVars = 14336;  // 224 KB of p and A p: Hopper's 227 KB per block, less the rest
-
 struct CudaCgLaunch {
   int threads = 512;        // threads per image block, a multiple of 32 in [32, 1024]
-  // p and A p of a block live in shared memory up to this many variables (16 bytes each, at
-  // most kMaxSharedVars, and at most what the device lets one block have); larger blocks use
-  // global memory. The default kernel's 72 registers allow one 512-thread block per
-  // multiprocessor anyway, so the shared memory costs no occupancy; the largest blocks, which
-  // set a frame's CG time (actor-1: ~8,700 variables, ~55 iterations), no longer go to global
-  // memory. (Measured: results/gpu, the matting/temporal_actor1_cg_launch sweep.)
-  int shared_vars = kMaxSharedVars;
+  // p and A p of a block live in shared memory up to this many variables (16 bytes each); larger
+  // blocks use global memory. 4608 (72 KB) measured best on the H100 (results/gpu, 5e7f772: 6144
+  // 2 % slower on matting/temporal_640x480). The default kernel's 72 registers allow one
+  // 512-thread block per multiprocessor, so this bound does not limit occupancy.
+  int shared_vars = 4608;
   // The `big_blocks` largest blocks in a launch of their own with `big_threads` threads (up to
   // 1024), concurrent with the rest (0: one launch for all).
   int big_blocks = 0;

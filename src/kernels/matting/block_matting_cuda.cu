@@ -249,18 +249,10 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
   build_block_windows(plan, frames, params, ws);
   T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
-  // Shared-memory bound: the launch's, within what this device gives one block (opt-in maximum,
-  // less the kernel's static reduction buffer and a margin).
-  static const int device_vars = [] {
-    int dev = 0, bytes = 0;
-    T3D_CUDA_CHECK(cudaGetDevice(&dev));
-    T3D_CUDA_CHECK(cudaDeviceGetAttribute(&bytes, cudaDevAttrMaxSharedMemoryPerBlockOptin, dev));
-    return std::max(0, (bytes - 2048) / int(2 * sizeof(double)));
-  }();
-  const int shared_vars = std::min(launch.shared_vars, device_vars);
   int max_shared = 0;  // the largest block that keeps p and A p in shared memory
   for (const BlockDesc& b : plan.blocks)
-    if (frames.count * b.ew * b.eh <= shared_vars) max_shared = std::max(max_shared, frames.count * b.ew * b.eh);
+    if (frames.count * b.ew * b.eh <= launch.shared_vars)
+      max_shared = std::max(max_shared, frames.count * b.ew * b.eh);
   ws.vecs.reserve(nv * 7);
   ws.residuals.reserve(std::size_t(nb) * kBlockStats);
   double* base = ws.vecs.ptr;
@@ -273,7 +265,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     auto kernel = threads > 512 ? cg_kernel_1024 : cg_kernel;
     T3D_CUDA_CHECK(cudaFuncSetAttribute(kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
     kernel<<<count, threads, smem, stream>>>(ws.blocks.ptr, ws.order.ptr + first, frames, params, wd, v, alpha,
-                                             ws.residuals.ptr, shared_vars);
+                                             ws.residuals.ptr, launch.shared_vars);
     T3D_CUDA_CHECK(cudaGetLastError());
   };
   const int big = std::min(launch.big_blocks, nb);
