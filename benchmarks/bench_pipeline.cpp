@@ -12,6 +12,8 @@
 #include "matting/online_matting.h"
 #include "matting/soak.h"
 #include "matting/temporal_matting.h"
+#include "matting/trimap_blocks.h"
+#include "matting/trimap_blocks_plan.h"
 
 namespace {
 using namespace t3d;
@@ -124,7 +126,29 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   state.counters["cg_ms"] = cg_ms / m;
 }
 
+// The host part of a CUDA temporal matting frame on actor-1 trimaps (band union of the three
+// frames, made here on the CPU, outside the timing): partition and block plan without windows.
+void temporal_plan_actor(benchmark::State& state) {
+  const Clip& h = actor_clip();
+  const int k = int(h.trimap.size()) / 2;
+  const ImageView<const std::uint8_t> others[2] = {h.trimap[k - 1].cview(), h.trimap[k + 1].cview()};
+  Image<std::uint8_t> cur(h.trimap[k].width(), h.trimap[k].height(), Device::CPU);
+  band_union(h.trimap[k].cview(), others, 2, cur.view(), Device::CPU);
+  const ImageView<const std::uint8_t> tv[3] = {cur.cview(), cur.cview(), cur.cview()};
+  const TemporalMattingOptions o;
+  PlanOptions po;
+  po.margin = o.margin;
+  po.max_margin = o.max_margin;
+  po.spatial_windows = o.spatial_windows;
+  po.knn_windows = true;
+  po.host_windows = false;
+  for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
+}
+
 T3D_BENCH_REGISTER(pipeline)() {
+  benchmark::RegisterBenchmark("matting/temporal_plan_actor1/cpu", temporal_plan_actor)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   bench::register_on_devices("pipeline/online_actor1_640x480", online_actor);
   bench::register_on_devices("matting/temporal_actor1_640x480",
                              [](benchmark::State& s, Device d) { temporal_actor(s, d); });

@@ -5,6 +5,9 @@
 #include "device_test.h"
 #include "kernels/matting/block_matting.h"
 #include "matting/trimap_blocks.h"
+#include "matting/trimap_blocks_plan.h"
+
+#include <random>
 
 using namespace t3d;
 
@@ -52,6 +55,46 @@ TEST(Partition, SplitsOnlyAboveThreshold) {
   EXPECT_EQ(blocks[1].h, 12);
   EXPECT_EQ(blocks[2].x, 48);
   EXPECT_EQ(blocks[2].y, 0);
+}
+
+// The context of each block grows in 2 px steps from `margin` until the current frame's known
+// foreground and background both lie inside, up to max_margin: checked against a direct scan of
+// each candidate rectangle on random trimaps with sparse labels, where every stopping case
+// occurs (found at the first step, later, never; rectangles cut by the image border).
+TEST(Partition, BlockContextIsTheFirstMarginHoldingBothLabels) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int W = 96 + trial * 7, H = 72 + trial * 5;
+    Image<std::uint8_t> tri(W, H, std::uint8_t(128));
+    std::uniform_int_distribution<int> px(0, W * H - 1);
+    const int labels = 4 + trial * 3;
+    for (int i = 0; i < labels; ++i) tri.data()[px(rng)] = i % 2 ? 255 : 0;
+    const ImageView<const std::uint8_t> tv[3] = {tri.cview(), tri.cview(), tri.cview()};
+    PlanOptions po;
+    po.margin = 2 + trial % 5;
+    po.max_margin = 16;
+    po.host_windows = false;
+    const auto rects = partition_trimap(tri.cview());
+    const BlockPlan plan = build_block_plan(rects, tv, 3, po);
+    ASSERT_EQ(plan.blocks.size(), rects.size());
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      const BlockRect& r = rects[i];
+      int want = po.margin;  // the reference: scan every candidate rectangle in full
+      for (;; want += 2) {
+        if (want >= po.max_margin) break;
+        bool fg = false, bg = false;
+        for (int y = std::max(0, r.y - want); y < std::min(H, r.y + r.h + want); ++y)
+          for (int x = std::max(0, r.x - want); x < std::min(W, r.x + r.w + want); ++x)
+            fg |= tri(x, y) == 255, bg |= tri(x, y) == 0;
+        if (fg && bg) break;
+      }
+      const auto& b = plan.blocks[i];
+      ASSERT_EQ(b.ex, std::max(0, r.x - want)) << trial << " " << i;
+      ASSERT_EQ(b.ey, std::max(0, r.y - want)) << trial << " " << i;
+      ASSERT_EQ(b.ew, std::min(W, r.x + r.w + want) - b.ex) << trial << " " << i;
+      ASSERT_EQ(b.eh, std::min(H, r.y + r.h + want) - b.ey) << trial << " " << i;
+    }
+  }
 }
 
 TEST(Partition, BlockSizeScalesWithResolution) {
