@@ -76,11 +76,7 @@ void temporal_plan(benchmark::State& state) {
   const Scene h = make_scene();
   const ImageView<const std::uint8_t> tv[3] = {h.trimap[0].cview(), h.trimap[1].cview(), h.trimap[2].cview()};
   const TemporalMattingOptions o;
-  PlanOptions po;
-  po.margin = o.margin;
-  po.max_margin = o.max_margin;
-  po.spatial_windows = o.spatial_windows;
-  po.knn_windows = true;
+  const PlanOptions po = plan_options(o, Device::CPU);
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
 

@@ -136,12 +136,7 @@ void temporal_plan_actor(benchmark::State& state) {
   band_union(h.trimap[k].cview(), others, 2, cur.view(), Device::CPU);
   const ImageView<const std::uint8_t> tv[3] = {cur.cview(), cur.cview(), cur.cview()};
   const TemporalMattingOptions o;
-  PlanOptions po;
-  po.margin = o.margin;
-  po.max_margin = o.max_margin;
-  po.spatial_windows = o.spatial_windows;
-  po.knn_windows = true;
-  po.host_windows = false;
+  const PlanOptions po = plan_options(o, Device::CUDA);
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
 

@@ -35,6 +35,16 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
 
+PlanOptions plan_options(const TemporalMattingOptions& opt, Device device) {
+  PlanOptions po;
+  po.margin = opt.margin;
+  po.max_margin = opt.max_margin;
+  po.spatial_windows = opt.spatial_windows;
+  po.knn_windows = true;
+  po.host_windows = device == Device::CPU;  // CUDA builds the windows on the device
+  return po;
+}
+
 TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
     : opt_(opt), solver_(std::make_unique<BlockMattingSolver>()) {
   validate(opt_);
@@ -95,13 +105,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
     tv[0] = tv[1] = tv[2] = cur_host.cview();
   }
   const auto rects = partition_trimap(tv[1], opt_.partition);
-  PlanOptions po;
-  po.margin = opt_.margin;
-  po.max_margin = opt_.max_margin;
-  po.spatial_windows = opt_.spatial_windows;
-  po.knn_windows = true;
-  po.host_windows = device == Device::CPU;  // CUDA builds the windows on the device
-  plan_ = build_block_plan(rects, tv, 3, po);
+  plan_ = build_block_plan(rects, tv, 3, plan_options(opt_, device));
   plan_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_plan).count();
 
   Image<Rgb8> col_d[3];

@@ -89,6 +89,10 @@ struct TemporalMattingOptions {
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
 
+// The block plan's options of a temporal matting frame on `device` (the CPU builds the windows
+// on the host, CUDA on the device).
+PlanOptions plan_options(const TemporalMattingOptions& opt, Device device);
+
 // One frame's colour and trimap (views on the device the matting runs on).
 struct MatteFrame {
   const Image<Rgb8>* color = nullptr;

@@ -76,12 +76,7 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   // takes them from the host plan of the same blocks.
   const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
                                                s.f[2].trimap.cview()};
-  PlanOptions po;
-  po.margin = o.margin;
-  po.max_margin = o.max_margin;
-  po.spatial_windows = o.spatial_windows;
-  po.knn_windows = true;
-  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po);
+  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, plan_options(o, Device::CPU));
   ASSERT_EQ(plan.blocks.size(), solved.blocks.size());
   for (std::size_t bi = 0; bi < plan.blocks.size(); ++bi) {
     ASSERT_EQ(plan.blocks[bi].ex, solved.blocks[bi].ex);
