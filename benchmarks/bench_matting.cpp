@@ -71,12 +71,14 @@ void temporal(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}
   }
 }
 
-// The host part of a temporal matting frame: partition of the trimap and the block plan.
-void temporal_plan(benchmark::State& state) {
+// The host part of a temporal matting frame: partition of the trimap and the block plan, with the
+// options of `d`'s backend (CPU: with the host windows; CUDA: blocks only, the windows are built on
+// the device).
+void temporal_plan(benchmark::State& state, Device d) {
   const Scene h = make_scene();
   const ImageView<const std::uint8_t> tv[3] = {h.trimap[0].cview(), h.trimap[1].cview(), h.trimap[2].cview()};
   const TemporalMattingOptions o;
-  const PlanOptions po = plan_options(o, Device::CPU);
+  const PlanOptions po = plan_options(o, d);
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
 
@@ -97,7 +99,11 @@ T3D_BENCH_REGISTER(matting)() {
         ->ArgNames({"threads", "shared_vars", "big_blocks"})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
-  benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", temporal_plan)
+  benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", [](benchmark::State& s) { temporal_plan(s, Device::CPU); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("matting/temporal_plan_blocks_640x480/cpu",
+                               [](benchmark::State& s) { temporal_plan(s, Device::CUDA); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("matting/closed_form_global_640x480/cpu", closed_form_global)

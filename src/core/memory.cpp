@@ -103,4 +103,31 @@ void device_memset(void* p, int value, std::size_t bytes, Device d) {
 #endif
 }
 
+PinnedHostBuffer::~PinnedHostBuffer() { release(); }
+
+void PinnedHostBuffer::release() noexcept {
+  if (!p_) return;
+#ifdef TELE3D_WITH_CUDA
+  if (pinned_) cudaFreeHost(p_);
+#endif
+  if (!pinned_) std::free(p_);
+  p_ = nullptr;
+  bytes_ = 0;
+}
+
+void* PinnedHostBuffer::reserve(std::size_t bytes) {
+  if (bytes <= bytes_ && p_) return p_;
+  release();
+  pinned_ = false;
+#ifdef TELE3D_WITH_CUDA
+  if (cuda_available()) {
+    T3D_CUDA_CHECK(cudaMallocHost(&p_, bytes));
+    pinned_ = true;
+  }
+#endif
+  if (!pinned_) p_ = device_malloc(bytes, Device::CPU);
+  bytes_ = bytes;
+  return p_;
+}
+
 }  // namespace t3d

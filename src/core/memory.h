@@ -16,4 +16,23 @@ void device_memcpy_2d(void* dst, std::size_t dst_pitch, Device dst_dev, const vo
                       std::size_t rows);
 void device_memset(void* p, int value, std::size_t bytes, Device d);
 
+// A host buffer reused from frame to frame, page-locked where CUDA runs (device-to-host copies
+// into it go at bus speed, without the driver's staging copy of pageable memory), plain aligned
+// memory otherwise. Pinning is slow, so the buffer only grows; contents are not kept on growth.
+class PinnedHostBuffer {
+ public:
+  PinnedHostBuffer() = default;
+  ~PinnedHostBuffer();
+  PinnedHostBuffer(const PinnedHostBuffer&) = delete;
+  PinnedHostBuffer& operator=(const PinnedHostBuffer&) = delete;
+  // At least `bytes` of host memory, valid until the next call or destruction.
+  void* reserve(std::size_t bytes);
+
+ private:
+  void release() noexcept;
+  void* p_ = nullptr;
+  std::size_t bytes_ = 0;
+  bool pinned_ = false;
+};
+
 }  // namespace t3d

@@ -96,13 +96,12 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   // The partition and the blocks are made on the host. The CPU builds the windows there too,
   // from all three trimaps; CUDA builds them on the device, so the host needs only the current
   // frame's trimap (one download per frame; build_block_plan without host windows reads no other).
-  Image<std::uint8_t> cur_host;
   ImageView<const std::uint8_t> tv[3] = {tri[0], tri[1], tri[2]};
   if (device != Device::CPU) {
-    cur_host = Image<std::uint8_t>(W, H, Device::CPU);
-    device_memcpy_2d(cur_host.data(), cur_host.view().stride, Device::CPU, tri[1].data, tri[1].stride, device,
-                     std::size_t(W), std::size_t(H));
-    tv[0] = tv[1] = tv[2] = cur_host.cview();
+    auto* host = static_cast<std::uint8_t*>(trimap_host_.reserve(std::size_t(W) * H));  // page-locked
+    device_memcpy_2d(host, std::size_t(W), Device::CPU, tri[1].data, tri[1].stride, device, std::size_t(W),
+                     std::size_t(H));
+    tv[0] = tv[1] = tv[2] = ImageView<const std::uint8_t>{host, W, H, W};
   }
   const auto rects = partition_trimap(tv[1], opt_.partition);
   plan_ = build_block_plan(rects, tv, 3, plan_options(opt_, device));

@@ -52,6 +52,7 @@
 
 #include "core/device.h"
 #include "core/image.h"
+#include "core/memory.h"
 #include "kernels/matting/block_matting.h"
 #include "matting/trimap_blocks_plan.h"
 #include "matting/trimap_blocks.h"
@@ -124,6 +125,7 @@ class TemporalMatting {
   TemporalMattingOptions opt_;
   std::unique_ptr<BlockMattingSolver> solver_;
   BlockPlan plan_;
+  PinnedHostBuffer trimap_host_;  // CUDA: the current frame's trimap, downloaded for the host plan
   Image<float> last_alpha_;  // the previous call's result (on its device)
   double plan_ms_ = 0;
 };

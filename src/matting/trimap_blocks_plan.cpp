@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <vector>
 
 namespace t3d {
 
@@ -11,34 +10,43 @@ using kernels::matting::is_unknown;
 using kernels::matting::WindowDesc;
 
 namespace {
-// Summed-area tables of the known foreground (255) and known background (0) pixels of a trimap,
-// so that the context growth below tests each candidate rectangle in O(1) (3x faster host plan
-// on actor-1 than scanning each rectangle; this layer has no OpenCV, so no cv::integral).
-class KnownCounts {
+// Whether a block's context, as it grows, holds known foreground (255) and known background (0)
+// of the current frame. The contexts of one block are nested, so each growth step scans only the
+// pixels new to it, and the scan stops at the pixel that completes the pair: at most one scan of
+// the final context per block, a few rows for most. (154f633 used summed-area tables of the whole
+// trimap instead; building them every frame cost more than the scans on the ellipse bench band:
+// host plan 0.77 vs 0.31 ms on the H100 machine, results/gpu 6144a11 vs 5e7f772.)
+class ContextScan {
  public:
-  explicit KnownCounts(ImageView<const std::uint8_t> t)
-      : w_(t.width + 1), sum_(2 * std::size_t(w_) * (t.height + 1), 0) {
-    for (int y = 0; y < t.height; ++y) {
-      int row_fg = 0, row_bg = 0;
-      for (int x = 0; x < t.width; ++x) {
-        row_fg += t(x, y) == 255;
-        row_bg += t(x, y) == 0;
-        at(0, x + 1, y + 1) = at(0, x + 1, y) + row_fg;
-        at(1, x + 1, y + 1) = at(1, x + 1, y) + row_bg;
-      }
+  explicit ContextScan(ImageView<const std::uint8_t> t) : t_(t) {}
+  // Adds the pixels of b's context that the previous call's did not hold; true once both labels
+  // were seen.
+  bool grow_to(const BlockDesc& b) {
+    const int x0 = b.ex, y0 = b.ey, x1 = b.ex + b.ew, y1 = b.ey + b.eh;
+    if (!started_) {
+      scan(x0, y0, x1, y1);
+    } else {
+      scan(x0, y0, x1, py0_);  // top
+      scan(x0, py1_, x1, y1);  // bottom
+      scan(x0, py0_, px0_, py1_);  // left
+      scan(px1_, py0_, x1, py1_);  // right
     }
-  }
-  // Pixels of `kind` (0 foreground, 1 background) in the block's context rectangle.
-  int count(int kind, const BlockDesc& b) const {
-    return at(kind, b.ex + b.ew, b.ey + b.eh) - at(kind, b.ex, b.ey + b.eh) - at(kind, b.ex + b.ew, b.ey) +
-           at(kind, b.ex, b.ey);
+    started_ = true;
+    px0_ = x0, py0_ = y0, px1_ = x1, py1_ = y1;
+    return fg_ && bg_;
   }
 
  private:
-  int& at(int kind, int x, int y) { return sum_[2 * (std::size_t(y) * w_ + x) + kind]; }
-  int at(int kind, int x, int y) const { return sum_[2 * (std::size_t(y) * w_ + x) + kind]; }
-  int w_;
-  std::vector<int> sum_;
+  void scan(int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1 && !(fg_ && bg_); ++y)
+      for (int x = x0; x < x1; ++x) {
+        fg_ |= t_(x, y) == 255;
+        bg_ |= t_(x, y) == 0;
+      }
+  }
+  ImageView<const std::uint8_t> t_;
+  bool started_ = false, fg_ = false, bg_ = false;
+  int px0_ = 0, py0_ = 0, px1_ = 0, py1_ = 0;
 };
 }  // namespace
 
@@ -52,21 +60,20 @@ BlockPlan build_block_plan(const std::vector<BlockRect>& rects,
   plan.knn_windows = opt.knn_windows;
   if (count < 1) return plan;
   const int W = trimaps[0].width, H = trimaps[0].height;
-  const KnownCounts known(trimaps[count / 2]);
   for (const BlockRect& r : rects) {
     BlockDesc b{};
     b.rx = r.x, b.ry = r.y, b.rw = r.w, b.rh = r.h;
     // Grow the context until it holds known foreground and known background of the current
     // frame (else a block inside a wide band has no constraint on one side and its alpha
     // collapses to 0 or 1), up to max_margin.
-    // Whether a rectangle holds known FG and BG: O(1) from the summed-area tables.
+    ContextScan known(trimaps[count / 2]);
     for (int m = opt.margin;; m += 2) {
       b.ex = std::max(0, r.x - m);
       b.ey = std::max(0, r.y - m);
       b.ew = std::min(W, r.x + r.w + m) - b.ex;
       b.eh = std::min(H, r.y + r.h + m) - b.ey;
       if (m >= opt.max_margin) break;
-      if (known.count(0, b) > 0 && known.count(1, b) > 0) break;
+      if (known.grow_to(b)) break;
     }
     b.var_offset = plan.num_vars;
     b.win_offset = int(plan.windows.size());

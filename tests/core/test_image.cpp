@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/image.h"
 #include "core/intrinsics.h"
+#include "core/memory.h"
 #include "device_test.h"
 
 using namespace t3d;
@@ -28,6 +29,24 @@ TEST_P(ImageOnDevice, FillAndZero) {
   img.set_zero();
   h = img.to(Device::CPU);
   for (std::size_t i = 0; i < h.size(); ++i) EXPECT_EQ(h.data()[i], 0.f);
+}
+
+// The reused host buffer (page-locked where CUDA runs) receives a device image byte for byte
+// while it grows, and keeps its memory when asked for less.
+TEST_P(ImageOnDevice, PinnedHostBufferReceivesDownloadsAsItGrows) {
+  PinnedHostBuffer buf;
+  void* first = nullptr;
+  for (int w : {40, 16, 300}) {
+    Image<std::uint16_t> host(w, 9, Device::CPU);
+    for (std::size_t i = 0; i < host.size(); ++i) host.data()[i] = std::uint16_t(i * 40503u + w);
+    const Image<std::uint16_t> dev = host.to(device());
+    auto* p = static_cast<std::uint16_t*>(buf.reserve(host.size() * sizeof(std::uint16_t)));
+    if (w == 40) first = p;
+    if (w == 16) EXPECT_EQ(p, first);  // smaller: same memory
+    device_memcpy_2d(p, std::size_t(w) * sizeof(std::uint16_t), Device::CPU, dev.cview().data,
+                     std::size_t(dev.cview().stride) * sizeof(std::uint16_t), device(), std::size_t(w) * sizeof(std::uint16_t), 9);
+    for (std::size_t i = 0; i < host.size(); ++i) ASSERT_EQ(p[i], host.data()[i]) << "w " << w << " i " << i;
+  }
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(ImageOnDevice);
