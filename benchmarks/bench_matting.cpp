@@ -92,11 +92,8 @@ T3D_BENCH_REGISTER(matting)() {
   bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
-                                 [](benchmark::State& s) {
-                                   temporal(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), int(s.range(2)), 1024});
-                                 })
-        ->ArgsProduct({{256, 512}, {4608, 6144}, {0, 8, 24, 48}})
-        ->ArgNames({"threads", "shared_vars", "big_blocks"})
+                                 [](benchmark::State& s) { temporal(s, Device::CUDA, bench::cg_launch(s)); })
+        ->Apply(bench::cg_launch_sweep)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   benchmark::RegisterBenchmark("matting/temporal_plan_640x480/cpu", [](benchmark::State& s) { temporal_plan(s, Device::CPU); })

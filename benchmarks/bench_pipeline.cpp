@@ -149,11 +149,8 @@ T3D_BENCH_REGISTER(pipeline)() {
                              [](benchmark::State& s, Device d) { temporal_actor(s, d); });
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_actor1_cg_launch/cuda",
-                                 [](benchmark::State& s) {
-                                   temporal_actor(s, Device::CUDA, {int(s.range(0)), int(s.range(1)), int(s.range(2)), 1024});
-                                 })
-        ->ArgsProduct({{512}, {4608, 7168}, {0, 8}})
-        ->ArgNames({"threads", "shared_vars", "big_blocks"})
+                                 [](benchmark::State& s) { temporal_actor(s, Device::CUDA, bench::cg_launch(s)); })
+        ->Apply(bench::cg_launch_sweep)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   return true;

@@ -30,6 +30,7 @@ struct Args {
   int loop_frames = 120, frames = 100000, every = 0, width = 640, height = 480;
   double warmup = 0.1;
   bool time_stages = false;
+  CudaCgLaunch launch;  // the CUDA CG's launch shape (defaults: the library's)
 };
 
 // Sums over the matted frames (after background learning) of the matting call's parts.
@@ -94,6 +95,7 @@ int run(const Args& a) {
   fo.device = device;
   fo.time_stages = a.time_stages;
   matting::OnlineMatting online(info, fo);
+  online.set_cuda_launch(a.launch);
   const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
   SoakRecorder rec(every);
   int matted = 0;
@@ -129,6 +131,9 @@ int run(const Args& a) {
   j["method"] = "temporal";
   j["backend"] = to_string(device);
   j["every"] = every;
+  j["cg_launch"] = {{"threads", a.launch.threads}, {"shared_vars", a.launch.shared_vars},
+                    {"big_blocks", a.launch.big_blocks}, {"big_threads", a.launch.big_threads},
+                    {"cluster", a.launch.cluster}};
   j["profile"] = profile.json(online.foreground().times());
   if (!a.json.empty()) std::ofstream(a.json) << j.dump(2) << '\n';
   std::cout << "tele3d_soak: " << a.frames << " frames, " << s.ms_per_frame_mean
@@ -150,6 +155,9 @@ int main(int argc, char** argv) {
   app.add_option("--width", a.width, "frame width (default 640)");
   app.add_option("--height", a.height, "frame height (default 480)");
   app.add_flag("--time-stages", a.time_stages, "time stages 1-3 too (synchronises after each)");
+  app.add_option("--cg-big-blocks", a.launch.big_blocks, "CUDA CG: largest blocks in a launch of their own (default 0)");
+  app.add_option("--cg-big-threads", a.launch.big_threads, "CUDA CG: threads per thread block of that launch");
+  app.add_option("--cg-cluster", a.launch.cluster, "CUDA CG: thread blocks per cluster of that launch (0: none)");
   app.add_option("--json", a.json, "result file");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -38,6 +38,7 @@ class OnlineMatting {
 
   const ForegroundPipeline& foreground() const { return pipeline_; }
   const TemporalMatting& matting() const { return matting_; }
+  void set_cuda_launch(const CudaCgLaunch& launch) { matting_.set_cuda_launch(launch); }
 
  private:
   void add(ForegroundResult&& r, std::vector<OnlineAlpha>& out);

@@ -134,7 +134,8 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
 }
 
 // Every CUDA CG launch shape gives the CPU's solution: p and A p in global memory
-// (shared_vars 0), all in shared memory, and the largest blocks in a concurrent 1024-thread launch.
+// (shared_vars 0), all in shared memory, the largest blocks in a concurrent 1024-thread launch,
+// and the largest blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each).
 TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
@@ -146,14 +147,16 @@ TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
     return tm.last_solution();
   };
   const std::vector<double> ref = solve(Device::CPU, {});
-  const CudaCgLaunch shapes[] = {{512, 0, 0, 1024}, {256, 7168, 0, 1024}, {512, 7168, 3, 1024}, {128, 0, 2, 1024}};
+  const CudaCgLaunch shapes[] = {{512, 0, 0, 1024},    {256, 7168, 0, 1024},   {512, 7168, 3, 1024},
+                                 {128, 0, 2, 1024},    {512, 4608, 3, 512, 8}, {256, 4608, 5, 1024, 4},
+                                 {512, 4608, 1, 64, 2}};
   for (const CudaCgLaunch& l : shapes) {
     const std::vector<double> x = solve(Device::CUDA, l);
     ASSERT_EQ(x.size(), ref.size());
     double worst = 0;
     for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - ref[i]));
     EXPECT_LT(worst, 1e-4) << "threads " << l.threads << " shared_vars " << l.shared_vars << " big_blocks "
-                           << l.big_blocks;
+                           << l.big_blocks << " cluster " << l.cluster;
   }
 }
 

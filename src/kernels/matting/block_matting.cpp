@@ -79,6 +79,8 @@ void BlockMattingSolver::set_cuda_launch(const CudaCgLaunch& launch) {
     throw std::invalid_argument("BlockMattingSolver: shared_vars must be in [0, 7168]");
   if (launch.big_blocks < 0 || launch.big_threads < 32 || launch.big_threads > 1024 || launch.big_threads % 32 != 0)
     throw std::invalid_argument("BlockMattingSolver: big_blocks >= 0, big_threads a multiple of 32 in [32, 1024]");
+  if (launch.cluster < 0 || launch.cluster > 8)
+    throw std::invalid_argument("BlockMattingSolver: cluster must be in [0, 8] thread blocks");
   launch_ = launch;
 }
 

@@ -50,6 +50,9 @@ struct CudaCgLaunch {
   // 1024), concurrent with the rest (0: one launch for all).
   int big_blocks = 0;
   int big_threads = 1024;
+  // > 1: each of those `big_blocks` blocks runs on a cluster of this many thread blocks, one per
+  // multiprocessor (Hopper thread-block clusters, at most 8), instead of on one.
+  int cluster = 0;
 };
 
 class BlockMattingSolver {

@@ -6,8 +6,16 @@
 // needs two), so an iteration costs a handful of barriers. No per-block host round trips; the
 // solution stays on the device. Same algorithm, window order and stopping rule as the CPU
 // backend; only the order of floating-point sums differs (tests: alpha within 1e-4).
+// Optionally (CudaCgLaunch::cluster) the largest blocks each run on a thread-block cluster of
+// several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
+// blocks, cluster barriers, and the block sums combined through distributed shared memory. The
+// slowest block sets a frame's CG time, and on one multiprocessor its iteration is bound by that
+// multiprocessor's share of the L2 bandwidth (the window coefficients are streamed every
+// iteration), so the cluster divides that time.
 #include <algorithm>
 #include <vector>
+
+#include <cooperative_groups.h>
 
 #include "core/parallel_for_cuda.cuh"
 #include "kernels/matting/block_cg_impl.h"
@@ -41,6 +49,60 @@ __device__ void block_sum(double (&v)[N], double* red) {
   __syncthreads();
 }
 
+// The threads that solve one image block: one thread block (CtaTeam) or a cluster of them
+// (ClusterTeam). Loops over variables and windows start at first() and step by stride().
+struct CtaTeam {
+  __device__ int unit() const { return blockIdx.x; }  // index into the launch's block order
+  __device__ int rank() const { return 0; }
+  __device__ int first() const { return threadIdx.x; }
+  __device__ int stride() const { return blockDim.x; }
+  __device__ void sync() const { __syncthreads(); }
+  __device__ void finish() const {}
+  // `site` tells the reductions of one iteration apart (used by the cluster only).
+  template <int N>
+  __device__ void sum(double (&v)[N], double* red, int /*site*/) const {
+    block_sum(v, red);
+  }
+};
+
+constexpr int kMaxCluster = 8;    // portable cluster size limit
+constexpr int kSumSites = 3;      // reductions per CG iteration with distinct partial slots
+constexpr int kClusterPartials = kSumSites * kMaxCluster * 3;
+
+struct ClusterTeam {
+  cooperative_groups::cluster_group cl;
+  double* partials;  // kClusterPartials doubles of this thread block's shared memory
+  int r, size;
+  __device__ explicit ClusterTeam(double* p)
+      : cl(cooperative_groups::this_cluster()), partials(p), r(int(cl.block_rank())), size(int(cl.num_blocks())) {}
+  __device__ int unit() const { return blockIdx.x / size; }
+  __device__ int rank() const { return r; }
+  __device__ int first() const { return r * blockDim.x + threadIdx.x; }
+  __device__ int stride() const { return size * blockDim.x; }
+  // Release/acquire at cluster scope: the global-memory writes and atomics of every thread block
+  // of the cluster before the barrier are seen by all after it.
+  __device__ void sync() const { cl.sync(); }
+  // No thread block may exit while another can still read its shared memory.
+  __device__ void finish() const { cl.sync(); }
+  // Each thread block's sum goes to its slot in rank 0's shared memory; after the barrier every
+  // thread adds the slots in rank order (the same total everywhere, so all thread blocks take the
+  // same CG decisions). Sites have their own slots, so a fast thread block writing the next
+  // reduction's partial cannot overwrite one that a slow block still reads.
+  template <int N>
+  __device__ void sum(double (&v)[N], double* red, int site) const {
+    block_sum(v, red);
+    double* root = cl.map_shared_rank(partials, 0);
+    if (threadIdx.x == 0)
+      for (int k = 0; k < N; ++k) root[(site * kMaxCluster + r) * 3 + k] = v[k];
+    cl.sync();
+    for (int k = 0; k < N; ++k) {
+      double t = 0;
+      for (int q = 0; q < size; ++q) t += root[(site * kMaxCluster + q) * 3 + k];
+      v[k] = t;
+    }
+  }
+};
+
 __device__ inline unsigned long long global_ns() {
   unsigned long long t;
   asm volatile("mov.u64 %0, %globaltimer;" : "=l"(t));
@@ -61,10 +123,11 @@ struct WindowData {
 // out[v - o] += (L_w in)[v] for every window of the block (apply_window's arithmetic, with the
 // block-local arrays in or out of shared memory). The window's indices and coefficients are
 // read-only for the whole solve (__ldg), so their loads are issued together.
-__device__ void window_products(const BlockDesc& blk, const WindowData& wd, const double* in,
+template <class Team>
+__device__ void window_products(const Team& team, const BlockDesc& blk, const WindowData& wd, const double* in,
                                 double* out) {
   const int o = blk.var_offset;
-  for (int w = blk.win_offset + threadIdx.x; w < blk.win_offset + blk.win_count; w += blockDim.x) {
+  for (int w = blk.win_offset + team.first(); w < blk.win_offset + blk.win_count; w += team.stride()) {
     const int* id = wd.idx + std::size_t(w) * kWin;
     const double* c = wd.coef + std::size_t(__ldg(wd.coef_ref + w)) * kWinCoef;
     int loc[kWin];
@@ -94,17 +157,18 @@ constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, 
 // dinv in global memory (only p and A p, which the window products gather and scatter, are in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
-__device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* order, Frames frames,
-                                         SolveParams params, WindowData wd, Vecs v, ImageView<float> alpha,
-                                         double* stats, int shared_vars) {
+template <class Team>
+__device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* blocks, const int* order,
+                                         Frames frames, SolveParams params, WindowData wd, Vecs v,
+                                         ImageView<float> alpha, double* stats, int shared_vars) {
   extern __shared__ double smem[];
   __shared__ double red[3 * 32];
   const unsigned long long t_start = global_ns();
-  const int bi = order[blockIdx.x];
+  const int bi = order[team.unit()];
   const BlockDesc blk = blocks[bi];
   const int n = frames.count * blk.ew * blk.eh;
   const int o = blk.var_offset;
-  const bool in_shared = n <= shared_vars;
+  const bool in_shared = n <= shared_vars;  // (a cluster passes 0: its vectors are global)
   double* P = in_shared ? smem : v.p + o;
   double* AP = in_shared ? smem + n : v.ap + o;
   double* __restrict__ X = v.x + o;
@@ -113,36 +177,36 @@ __device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* ord
   double* __restrict__ R = v.r + o;
   double* __restrict__ DI = v.dinv + o;
   const int w0 = blk.win_offset, w1 = blk.win_offset + blk.win_count;
-  for (int i = threadIdx.x; i < n; i += blockDim.x) variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
-  __syncthreads();
-  for (int w = w0 + threadIdx.x; w < w1; w += blockDim.x) {
+  for (int i = team.first(); i < n; i += team.stride()) variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
+  team.sync();
+  for (int w = w0 + team.first(); w < w1; w += team.stride()) {
     const double pw = wd.prior[std::size_t(w) * 2];
     if (pw == 0) continue;
     const int k = wd.idx[std::size_t(w) * kWin] - o;
     atomicAdd(D + k, pw);
     atomicAdd(B + k, wd.prior[std::size_t(w) * 2 + 1]);
   }
-  __syncthreads();
-  for (int i = threadIdx.x; i < n; i += blockDim.x) DI[i] = D[i];
-  __syncthreads();
-  for (int w = w0 + threadIdx.x; w < w1; w += blockDim.x) {
+  team.sync();
+  for (int i = team.first(); i < n; i += team.stride()) DI[i] = D[i];
+  team.sync();
+  for (int w = w0 + team.first(); w < w1; w += team.stride()) {
     const double* c = wd.coef + std::size_t(wd.coef_ref[w]) * kWinCoef;
     for (int i = 0; i < kWin; ++i) {
       const int k = wd.idx[std::size_t(w) * kWin + i];
       if (k >= 0) atomicAdd(DI + (k - o), c[tri_index(i, i)]);
     }
   }
-  __syncthreads();
-  for (int i = threadIdx.x; i < n; i += blockDim.x) {
+  team.sync();
+  for (int i = team.first(); i < n; i += team.stride()) {
     DI[i] = DI[i] > 0 ? 1.0 / DI[i] : 0.0;
     P[i] = X[i];
     AP[i] = D[i] * X[i];
   }
-  __syncthreads();
-  window_products(blk, wd, P, AP);  // A x0
-  __syncthreads();
+  team.sync();
+  window_products(team, blk, wd, P, AP);  // A x0
+  team.sync();
   double s3[3] = {0, 0, 0};  // b.b, r.z, r.r
-  for (int i = threadIdx.x; i < n; i += blockDim.x) {
+  for (int i = team.first(); i < n; i += team.stride()) {
     const double r = B[i] - AP[i];
     const double z = DI[i] * r;
     R[i] = r;
@@ -152,20 +216,20 @@ __device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* ord
     s3[1] += r * z;
     s3[2] += r * r;
   }
-  block_sum(s3, red);  // (its barriers also order the P / AP writes before the products)
+  team.sum(s3, red, 0);  // (its barriers also order the P / AP writes before the products)
   CgState st;
   st.init(s3[0], s3[1], s3[2], params);
   while (st.running(params)) {
-    window_products(blk, wd, P, AP);
-    __syncthreads();
+    window_products(team, blk, wd, P, AP);
+    team.sync();
     double s1[1] = {0};
-    for (int i = threadIdx.x; i < n; i += blockDim.x) s1[0] += P[i] * AP[i];
-    block_sum(s1, red);
+    for (int i = team.first(); i < n; i += team.stride()) s1[0] += P[i] * AP[i];
+    team.sum(s1, red, 1);
     const double a = st.step_length(s1[0]);
     if (a == 0) break;
     double s2[2] = {0, 0};  // r.z, r.r
 #pragma unroll 4
-    for (int i = threadIdx.x; i < n; i += blockDim.x) {
+    for (int i = team.first(); i < n; i += team.stride()) {
       X[i] += a * P[i];
       const double r = R[i] - a * AP[i];
       const double z = DI[i] * r;
@@ -173,22 +237,23 @@ __device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* ord
       s2[0] += r * z;
       s2[1] += r * r;
     }
-    block_sum(s2, red);
+    team.sum(s2, red, 2);
     const double beta = st.next(s2[0], s2[1]);
 #pragma unroll 4
-    for (int i = threadIdx.x; i < n; i += blockDim.x) {
+    for (int i = team.first(); i < n; i += team.stride()) {
       const double p = DI[i] * R[i] + beta * P[i];
       P[i] = p;
       AP[i] = D[i] * p;
     }
-    __syncthreads();
+    team.sync();
   }
-  for (int k = threadIdx.x; k < blk.rw * blk.rh; k += blockDim.x) write_block_pixel(blk, frames, v.x, alpha, k);
-  if (threadIdx.x == 0) {
+  for (int k = team.first(); k < blk.rw * blk.rh; k += team.stride()) write_block_pixel(blk, frames, v.x, alpha, k);
+  if (team.rank() == 0 && threadIdx.x == 0) {
     stats[kBlockStats * bi] = st.iter;
     stats[kBlockStats * bi + 1] = st.relative_residual();
     stats[kBlockStats * bi + 2] = double(global_ns() - t_start) * 1e-3;  // us
   }
+  team.finish();
 }
 
 // Unbounded registers: 72, so at 512 threads one block per multiprocessor. A frame's CG time is
@@ -197,14 +262,28 @@ __device__ __forceinline__ void cg_block(const BlockDesc* blocks, const int* ord
 // (64 registers, two blocks per multiprocessor; adce42f) ...
 __global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
-  cg_block(blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+  cg_block(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
 }
 
 // ... and a variant that fits 1024 threads (64 registers) for CudaCgLaunch::big_threads > 512.
 __global__ void __launch_bounds__(1024)
     cg_kernel_1024(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params, WindowData wd,
                    Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
-  cg_block(blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+  cg_block(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+}
+
+// One image block per cluster (CudaCgLaunch::cluster thread blocks), vectors in global memory.
+__global__ void cg_cluster_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+                                  WindowData wd, Vecs v, ImageView<float> alpha, double* stats) {
+  __shared__ double partials[kClusterPartials];
+  cg_block(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
+}
+
+__global__ void __launch_bounds__(1024)
+    cg_cluster_kernel_1024(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats) {
+  __shared__ double partials[kClusterPartials];
+  cg_block(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
 }
 
 }  // namespace
@@ -268,6 +347,27 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
                                              ws.residuals.ptr, launch.shared_vars);
     T3D_CUDA_CHECK(cudaGetLastError());
   };
+  // The largest `count` blocks, one per cluster of launch.cluster thread blocks.
+  auto launch_cluster = [&](int count, int threads, cudaStream_t stream) {
+    if (count <= 0) return;
+    auto kernel = threads > 512 ? cg_cluster_kernel_1024 : cg_cluster_kernel;
+    cudaLaunchConfig_t cfg = {};
+    cfg.gridDim = dim3(unsigned(count * launch.cluster));
+    cfg.blockDim = dim3(unsigned(threads));
+    cfg.dynamicSmemBytes = 0;
+    cfg.stream = stream;
+    cudaLaunchAttribute attr[1];
+    attr[0].id = cudaLaunchAttributeClusterDimension;
+    attr[0].val.clusterDim.x = unsigned(launch.cluster);
+    attr[0].val.clusterDim.y = 1;
+    attr[0].val.clusterDim.z = 1;
+    cfg.attrs = attr;
+    cfg.numAttrs = 1;
+    T3D_CUDA_CHECK(cudaLaunchKernelEx(&cfg, kernel, static_cast<const BlockDesc*>(ws.blocks.ptr),
+                                      static_cast<const int*>(ws.order.ptr), frames, params, wd, v, alpha,
+                                      ws.residuals.ptr));
+    T3D_CUDA_CHECK(cudaGetLastError());
+  };
   const int big = std::min(launch.big_blocks, nb);
   if (big == 0) {
     launch_cg(0, nb, launch.threads, cudaStreamLegacy);
@@ -281,7 +381,10 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     for (cudaEvent_t& e : done) T3D_CUDA_CHECK(cudaEventCreateWithFlags(&e, cudaEventDisableTiming));
     T3D_CUDA_CHECK(cudaEventRecord(ready, cudaStreamLegacy));
     for (cudaStream_t st : ws.streams) T3D_CUDA_CHECK(cudaStreamWaitEvent(st, ready, 0));
-    launch_cg(0, big, launch.big_threads, ws.streams[0]);
+    if (launch.cluster > 1)
+      launch_cluster(big, launch.big_threads, ws.streams[0]);
+    else
+      launch_cg(0, big, launch.big_threads, ws.streams[0]);
     launch_cg(big, nb - big, launch.threads, ws.streams[1]);
     for (int i = 0; i < 2; ++i) {
       T3D_CUDA_CHECK(cudaEventRecord(done[i], ws.streams[i]));
