@@ -42,7 +42,9 @@ TEST_P(ImageOnDevice, PinnedHostBufferReceivesDownloadsAsItGrows) {
     const Image<std::uint16_t> dev = host.to(device());
     auto* p = static_cast<std::uint16_t*>(buf.reserve(host.size() * sizeof(std::uint16_t)));
     if (w == 40) first = p;
-    if (w == 16) EXPECT_EQ(p, first);  // smaller: same memory
+    if (w == 16) {
+      EXPECT_EQ(p, first);  // smaller: same memory
+    }
     device_memcpy_2d(p, std::size_t(w) * sizeof(std::uint16_t), Device::CPU, dev.cview().data,
                      std::size_t(dev.cview().stride) * sizeof(std::uint16_t), device(), std::size_t(w) * sizeof(std::uint16_t), 9);
     for (std::size_t i = 0; i < host.size(); ++i) ASSERT_EQ(p[i], host.data()[i]) << "w " << w << " i " << i;

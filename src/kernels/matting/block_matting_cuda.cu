@@ -54,8 +54,10 @@ __device__ void block_sum(double (&v)[N], double* red) {
 struct CtaTeam {
   __device__ int unit() const { return blockIdx.x; }  // index into the launch's block order
   __device__ int rank() const { return 0; }
-  __device__ int first() const { return threadIdx.x; }
-  __device__ int stride() const { return blockDim.x; }
+  // (unsigned, as threadIdx.x and blockDim.x: the loops' index arithmetic, and so the code the
+  // compiler makes of them, is that of the loops written with threadIdx.x directly.)
+  __device__ unsigned first() const { return threadIdx.x; }
+  __device__ unsigned stride() const { return blockDim.x; }
   __device__ void sync() const { __syncthreads(); }
   __device__ void finish() const {}
   // `site` tells the reductions of one iteration apart (used by the cluster only).
@@ -77,8 +79,8 @@ struct ClusterTeam {
       : cl(cooperative_groups::this_cluster()), partials(p), r(int(cl.block_rank())), size(int(cl.num_blocks())) {}
   __device__ int unit() const { return blockIdx.x / size; }
   __device__ int rank() const { return r; }
-  __device__ int first() const { return r * blockDim.x + threadIdx.x; }
-  __device__ int stride() const { return size * blockDim.x; }
+  __device__ unsigned first() const { return r * blockDim.x + threadIdx.x; }
+  __device__ unsigned stride() const { return size * blockDim.x; }
   // Release/acquire at cluster scope: the global-memory writes and atomics of every thread block
   // of the cluster before the barrier are seen by all after it.
   __device__ void sync() const { cl.sync(); }
