@@ -106,6 +106,19 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// Launch shapes outside what the kernels support are refused up front, on any machine.
+TEST(BlockSolverLaunch, RejectsShapesTheKernelsCannotRun) {
+  BlockMattingSolver solver;
+  const CudaCgLaunch bad[] = {{16, 4608, 0, 1024, 0},  {500, 4608, 0, 1024, 0}, {512, 8192, 0, 1024, 0},
+                              {512, -1, 0, 1024, 0},   {512, 4608, -1, 1024, 0}, {512, 4608, 8, 2048, 0},
+                              {512, 4608, 8, 512, 9},  {512, 4608, 8, 512, -1}};
+  for (const CudaCgLaunch& l : bad)
+    EXPECT_THROW(solver.set_cuda_launch(l), std::invalid_argument)
+        << l.threads << " " << l.shared_vars << " " << l.big_blocks << " " << l.big_threads << " " << l.cluster;
+  EXPECT_NO_THROW(solver.set_cuda_launch({512, 4608, 8, 512, 8}));
+  EXPECT_NO_THROW(solver.set_cuda_launch({1024, 0, 0, 32, 0}));
+}
+
 TEST(BlockSolverParity, CpuAndCudaAgree) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
