@@ -44,7 +44,8 @@ if bench.exists():
         for k in list(b):
             b[k] = nan_to_null(b[k])
     (out / f'bench-{tag}.json').write_text(json.dumps(j, indent=1, allow_nan=False))
-    lines += ['| benchmark (median of 5) | real time ms |', '|---|---|']
+    reps = max([b.get('repetitions', 1) for b in j.get('benchmarks', [])] or [1])
+    lines += [f'| benchmark (median of {reps}) | real time ms |', '|---|---|']
     for b in j.get('benchmarks', []):
         if b.get('aggregate_name') == 'median':
             lines.append(f"| {b['run_name']} | {b['real_time']:.4f} |")

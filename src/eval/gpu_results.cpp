@@ -29,4 +29,46 @@ std::vector<std::filesystem::path> gpu_result_files(const std::filesystem::path&
   return out;
 }
 
+nlohmann::json gpu_cuda_entries(const std::filesystem::path& dir, const std::vector<std::string>& together) {
+  using nlohmann::json;
+  json found = {{"files", json::array()}, {"ms", json::object()}, {"commit", json::object()}};
+  json complete;  // the newest run that holds every `together` entry: {"ms": ..., "run": ...}
+  for (const std::filesystem::path& path : gpu_result_files(dir)) {  // oldest first
+    std::ifstream f(path);
+    const json j = json::parse(f, nullptr, false);
+    if (j.is_discarded() || !j.contains("benchmarks") || !j["benchmarks"].is_array()) continue;
+    found["files"].push_back(path.filename().string());
+    if (j.contains("context")) found["context"] = j["context"];
+    const std::string run = j.contains("context") && j["context"].is_object()
+                                ? j["context"].value("gpu", std::string("?")) + ", commit " +
+                                      j["context"].value("tele3d_commit", std::string("?"))
+                                : path.filename().string();
+    json ms = json::object();
+    for (const auto& b : j["benchmarks"]) {
+      const std::string name = b.value("name", "");
+      if (name.find("/cuda") == std::string::npos || !b.contains("real_time") || !b["real_time"].is_number())
+        continue;
+      // With repetitions: the median only (not the mean, stddev or cv aggregates).
+      const std::string agg = b.value("aggregate_name", "");
+      if (!agg.empty() && agg != "median") continue;
+      double t = b["real_time"].get<double>();
+      const std::string unit = b.value("time_unit", "ns");
+      t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
+      const std::string key = name.substr(0, name.find("/cuda"));
+      ms[key] = t;
+      found["ms"][key] = t;
+      found["commit"][key] = run;
+    }
+    bool all = !together.empty();
+    for (const std::string& k : together) all = all && ms.contains(k);
+    if (all) complete = {{"ms", ms}, {"run", run}};
+  }
+  if (!complete.is_null())
+    for (const std::string& k : together) {
+      found["ms"][k] = complete["ms"][k];
+      found["commit"][k] = complete["run"];
+    }
+  return found;
+}
+
 }  // namespace t3d::eval

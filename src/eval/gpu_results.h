@@ -3,10 +3,20 @@
 // scripts/record_gpu_run.py), oldest first by the run's date (context.date), then file name, so
 // that a reader taking every file in order lets the newest run's figures win.
 #include <filesystem>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace t3d::eval {
 
 std::vector<std::filesystem::path> gpu_result_files(const std::filesystem::path& dir);
+
+// The CUDA entries (".../cuda", Google Benchmark medians) of those runs: {"files": [...],
+// "context": newest run's, "ms": {entry without "/cuda": ms}, "commit": {entry: "<card>, commit
+// <c>"}}. The newest run holding an entry wins, except that the `together` entries all come from
+// the newest run that holds every one of them (where one does): figures that are added up must
+// be of one card and commit.
+nlohmann::json gpu_cuda_entries(const std::filesystem::path& dir, const std::vector<std::string>& together = {});
 
 }  // namespace t3d::eval

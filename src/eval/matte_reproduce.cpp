@@ -241,35 +241,6 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
   return run;
 }
 
-// Google Benchmark JSONs (tele3d_bench --benchmark_format=json): entry name -> ms, */cuda only.
-json gpu_entries(const fs::path& dir) {
-  json found = {{"files", json::array()}, {"ms", json::object()}, {"commit", json::object()}};
-  for (const fs::path& path : gpu_result_files(dir)) {  // oldest first: newer figures override
-    std::ifstream f(path);
-    json j = json::parse(f, nullptr, false);
-    if (j.is_discarded() || !j.contains("benchmarks") || !j["benchmarks"].is_array()) continue;
-    found["files"].push_back(path.filename().string());
-    if (j.contains("context")) found["context"] = j["context"];
-    const std::string run = j.contains("context") && j["context"].is_object()
-                                ? j["context"].value("gpu", std::string("?")) + ", commit " +
-                                      j["context"].value("tele3d_commit", std::string("?"))
-                                : path.filename().string();
-    for (const auto& b : j["benchmarks"]) {
-      const std::string name = b.value("name", "");
-      if (name.find("/cuda") == std::string::npos || !b.contains("real_time")) continue;
-      // With repetitions: the median only (not the mean, stddev or cv aggregates).
-      const std::string agg = b.value("aggregate_name", "");
-      if (!agg.empty() && agg != "median") continue;
-      double t = b["real_time"].get<double>();
-      const std::string unit = b.value("time_unit", "ns");
-      t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
-      found["ms"][name.substr(0, name.find("/cuda"))] = t;
-      found["commit"][name.substr(0, name.find("/cuda"))] = run;
-    }
-  }
-  return found;
-}
-
 // "CUDA: <stage> from <card, commit>" lines for Table 4.1 (the runs may differ per stage).
 std::string cuda_sources(const json& stages) {
   std::ostringstream s;
@@ -410,7 +381,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
       {"2. preprocessing (incl. upload)", (st.preprocess + st.upload) / nf, "foreground/preprocess_640x480"},
       {"3. trimap generation", st.trimap / nf, "foreground/trimap_640x480"},
       {"4. temporal matting", ours.ms.at("temporal"), "matting/temporal_640x480"}};
-  const json gpu = gpu_entries(gpu_dir);
+  // Stages 2-4 are summed into the online total, so their figures come from one run (card, commit).
+  const json gpu = gpu_cuda_entries(gpu_dir, {stages[1].bench, stages[2].bench, stages[3].bench});
   json table = {{"stages", json::array()}, {"gpu_files", gpu["files"]}, {"frames", st.frames},
                 {"sequence", specs.front().name}};
   std::ostringstream t41;
