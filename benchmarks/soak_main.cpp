@@ -160,6 +160,12 @@ int main(int argc, char** argv) {
   app.add_option("--cg-cluster", a.launch.cluster, "CUDA CG: thread blocks per cluster of that launch (0: none)");
   app.add_option("--json", a.json, "result file");
   CLI11_PARSE(app, argc, argv);
+  try {  // a launch shape the kernels cannot run is a usage error, found before the video is made
+    BlockMattingSolver().set_cuda_launch(a.launch);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "tele3d_soak: " << e.what() << '\n';
+    return 2;
+  }
   try {
     return run(a);
   } catch (const UsageError& e) {
