@@ -9,8 +9,8 @@
 // Optionally (CudaCgLaunch::cluster) the largest blocks each run on a thread-block cluster of
 // several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
 // blocks, cluster barriers, and the block sums combined through distributed shared memory. The
-// slowest block sets a frame's CG time, and on one multiprocessor its iteration is bound by that
-// multiprocessor's share of the L2 bandwidth (the window coefficients are streamed every
+// slowest block sets a frame's CG time, and on one multiprocessor its iteration is (we think; not
+// profiled) bound by that multiprocessor's share of the L2 bandwidth (the window coefficients are streamed every
 // iteration), so a cluster cuts that block's time (H200: 1.60 -> 0.98 ms); the frame gains only
 // 1-3 %, as the other blocks then fill the time (results/gpu, 67af400). Off by default.
 #include <algorithm>
