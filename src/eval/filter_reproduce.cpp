@@ -231,15 +231,8 @@ json load_gpu_results(const fs::path& dir) {
     if (j.contains("benchmarks") && j["benchmarks"].is_array()) {
       found["files"].push_back(p.filename().string());
       for (const auto& b : j["benchmarks"]) {
-        const std::string name = b.value("name", "");
-        if (name.find("/cuda") == std::string::npos) continue;
-        // With repetitions: the median only (not the mean, stddev or cv aggregates).
-        const std::string agg = b.value("aggregate_name", "");
-        if (!agg.empty() && agg != "median") continue;
-        double t = b.value("real_time", std::numeric_limits<double>::quiet_NaN());  // not NAN: a float
-        const std::string unit = b.value("time_unit", "ns");
-        t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
-        found["entries"].push_back({{"name", name}, {"ms", t}, {"file", p.filename().string()}});
+        const std::optional<double> t = cuda_median_ms(b);
+        if (t) found["entries"].push_back({{"name", b.value("name", "")}, {"ms", *t}, {"file", p.filename().string()}});
       }
       if (j.contains("context")) found["context"] = j["context"];
     }

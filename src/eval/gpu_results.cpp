@@ -1,6 +1,8 @@
 #include "eval/gpu_results.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -29,6 +31,15 @@ std::vector<std::filesystem::path> gpu_result_files(const std::filesystem::path&
   return out;
 }
 
+std::optional<double> cuda_median_ms(const nlohmann::json& b) {
+  if (!b.is_object() || b.value("name", "").find("/cuda") == std::string::npos) return std::nullopt;
+  const std::string agg = b.value("aggregate_name", "");
+  if (!agg.empty() && agg != "median") return std::nullopt;
+  if (!b.contains("real_time") || !b["real_time"].is_number()) return std::numeric_limits<double>::quiet_NaN();
+  const std::string unit = b.value("time_unit", "ns");
+  return b["real_time"].get<double>() * (unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6);
+}
+
 nlohmann::json gpu_cuda_entries(const std::filesystem::path& dir, const std::vector<std::string>& together) {
   using nlohmann::json;
   json found = {{"files", json::array()}, {"ms", json::object()}, {"commit", json::object()}};
@@ -45,18 +56,12 @@ nlohmann::json gpu_cuda_entries(const std::filesystem::path& dir, const std::vec
                                 : path.filename().string();
     json ms = json::object();
     for (const auto& b : j["benchmarks"]) {
+      const std::optional<double> t = cuda_median_ms(b);
+      if (!t || !std::isfinite(*t)) continue;
       const std::string name = b.value("name", "");
-      if (name.find("/cuda") == std::string::npos || !b.contains("real_time") || !b["real_time"].is_number())
-        continue;
-      // With repetitions: the median only (not the mean, stddev or cv aggregates).
-      const std::string agg = b.value("aggregate_name", "");
-      if (!agg.empty() && agg != "median") continue;
-      double t = b["real_time"].get<double>();
-      const std::string unit = b.value("time_unit", "ns");
-      t *= unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6;
       const std::string key = name.substr(0, name.find("/cuda"));
-      ms[key] = t;
-      found["ms"][key] = t;
+      ms[key] = *t;
+      found["ms"][key] = *t;
       found["commit"][key] = run;
     }
     bool all = !together.empty();

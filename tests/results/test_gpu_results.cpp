@@ -2,6 +2,7 @@
 // are added up come from one run.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -58,4 +59,19 @@ TEST(GpuResults, SummedEntriesComeFromOneRun) {
   const auto none = t3d::eval::gpu_cuda_entries(dir, {"a", "missing"});
   EXPECT_DOUBLE_EQ(none["ms"]["a"].get<double>(), 0.5);
   fs::remove_all(dir);
+}
+
+// One reading of a benchmark entry for every reader: CUDA cases only, the median of repetitions,
+// times converted from the entry's unit.
+TEST(GpuResults, CudaMedianInMillisecondsOfEachUnit) {
+  using nlohmann::json;
+  using t3d::eval::cuda_median_ms;
+  EXPECT_DOUBLE_EQ(*cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":2500,"time_unit":"us"})")), 2.5);
+  EXPECT_DOUBLE_EQ(*cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":3e6})")), 3.0);  // ns default
+  EXPECT_DOUBLE_EQ(*cuda_median_ms(json::parse(
+                       R"({"name":"x/cuda/real_time_median","aggregate_name":"median","real_time":0.002,"time_unit":"s"})")),
+                   2.0);
+  EXPECT_FALSE(cuda_median_ms(json::parse(R"({"name":"x/cuda_mean","aggregate_name":"mean","real_time":1})")));
+  EXPECT_FALSE(cuda_median_ms(json::parse(R"({"name":"x/cpu","real_time":1,"time_unit":"ms"})")));
+  EXPECT_TRUE(std::isnan(*cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":null})"))));
 }
