@@ -25,16 +25,18 @@ void register_on_devices(const std::string& name, F fn) {
 
 // The CUDA CG launch shapes that the matting sweeps time: one launch for all blocks; the largest
 // blocks in a concurrent launch of their own; and those blocks each on a cluster of 4 or 8
-// thread blocks (CudaCgLaunch's fields in order).
+// thread blocks; each with factored window records (the default) and some with the dense ones
+// (CudaCgLaunch's fields in order).
 inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"threads", "shared_vars", "big_blocks", "big_threads", "cluster"});
+  b->ArgNames({"threads", "shared_vars", "big_blocks", "big_threads", "cluster", "factored"});
   const std::vector<std::vector<std::int64_t>> shapes = {
-      {512, 4608, 0, 1024, 0}, {512, 4608, 8, 1024, 0}, {512, 4608, 8, 512, 4},  {512, 4608, 16, 512, 4},
-      {512, 4608, 32, 512, 4}, {512, 4608, 8, 512, 8},  {512, 4608, 16, 512, 8}, {512, 4608, 8, 1024, 8}};
+      {512, 4608, 0, 1024, 0, 0},  {512, 4608, 0, 1024, 0, 1}, {512, 4608, 8, 1024, 0, 1},
+      {512, 4608, 16, 512, 4, 1},  {512, 4608, 32, 512, 4, 1}, {512, 4608, 16, 512, 8, 1},
+      {512, 4608, 32, 512, 4, 0}};
   for (const auto& a : shapes) b->Args(a);
 }
 inline CudaCgLaunch cg_launch(const benchmark::State& s) {
-  return {int(s.range(0)), int(s.range(1)), int(s.range(2)), int(s.range(3)), int(s.range(4))};
+  return {int(s.range(0)), int(s.range(1)), int(s.range(2)), int(s.range(3)), int(s.range(4)), s.range(5) != 0};
 }
 
 }  // namespace t3d::bench

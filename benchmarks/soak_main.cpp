@@ -133,7 +133,7 @@ int run(const Args& a) {
   j["every"] = every;
   j["cg_launch"] = {{"threads", a.launch.threads}, {"shared_vars", a.launch.shared_vars},
                     {"big_blocks", a.launch.big_blocks}, {"big_threads", a.launch.big_threads},
-                    {"cluster", a.launch.cluster}};
+                    {"cluster", a.launch.cluster}, {"factored_windows", a.launch.factored_windows}};
   j["profile"] = profile.json(online.foreground().times());
   if (!a.json.empty()) std::ofstream(a.json) << j.dump(2) << '\n';
   std::cout << "tele3d_soak: " << a.frames << " frames, " << s.ms_per_frame_mean
@@ -158,8 +158,11 @@ int main(int argc, char** argv) {
   app.add_option("--cg-big-blocks", a.launch.big_blocks, "CUDA CG: largest blocks in a launch of their own (default 0)");
   app.add_option("--cg-big-threads", a.launch.big_threads, "CUDA CG: threads per thread block of that launch");
   app.add_option("--cg-cluster", a.launch.cluster, "CUDA CG: thread blocks per cluster of that launch (0: none)");
+  bool dense_windows = false;
+  app.add_flag("--cg-dense-windows", dense_windows, "CUDA CG: dense window records (the CPU's) instead of factored");
   app.add_option("--json", a.json, "result file");
   CLI11_PARSE(app, argc, argv);
+  a.launch.factored_windows = !dense_windows;
   try {  // a launch shape the kernels cannot run is a usage error, found before the video is made
     BlockMattingSolver().set_cuda_launch(a.launch);
   } catch (const std::invalid_argument& e) {

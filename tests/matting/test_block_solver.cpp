@@ -29,13 +29,29 @@ void dense_system(const BlockPlan& plan, int bi, const Frames& f, const SolvePar
   }
   for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
     int idx[kWin];
-    double coef[kWinCoef];
-    build_window(plan.windows[w], blk, f, p, idx, coef);
+    double rec[kWinCoef], coef[kWinCoef];
+    build_window(plan.windows[w], blk, f, p, idx, rec);
+    window_coefficients(rec, window_is_dense(plan.windows[w].kind, p), coef);
     for (int i = 0; i < kWin; ++i)
       for (int j = 0; j < kWin; ++j)
         if (idx[i] >= 0 && idx[j] >= 0)
           A(idx[i] - blk.var_offset, idx[j] - blk.var_offset) += coef[tri_index(i, j)];
   }
+}
+
+// Largest difference between x and the exact solution of every block's dense system.
+double worst_against_dense_solve(const BlockPlan& plan, const Frames& f, const SolveParams& p,
+                                 const std::vector<double>& x) {
+  double worst = 0;
+  for (std::size_t bi = 0; bi < plan.blocks.size(); ++bi) {
+    Eigen::MatrixXd A;
+    Eigen::VectorXd b;
+    dense_system(plan, int(bi), f, p, A, b);
+    const Eigen::VectorXd ref = A.ldlt().solve(b);
+    for (int i = 0; i < ref.size(); ++i)
+      worst = std::max(worst, std::abs(ref[i] - x[plan.blocks[bi].var_offset + i]));
+  }
+  return worst;
 }
 
 struct Seq {
@@ -94,16 +110,40 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   p.eps = o.epsilon;
   p.lambda = o.lambda;
   fill_mk_table(p, o.sigma);
-  double worst = 0;
-  for (std::size_t bi = 0; bi < plan.blocks.size(); ++bi) {
-    Eigen::MatrixXd A;
-    Eigen::VectorXd b;
-    dense_system(plan, int(bi), f, p, A, b);
-    const Eigen::VectorXd ref = A.ldlt().solve(b);
-    for (int i = 0; i < ref.size(); ++i)
-      worst = std::max(worst, std::abs(ref[i] - x[plan.blocks[bi].var_offset + i]));
+  EXPECT_LT(worst_against_dense_solve(plan, f, p, x), 1e-5);
+}
+
+// The CPU's CG on factored window records (the CUDA default) solves the same systems: against the
+// dense oracle built from the dense records.
+TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
+  const Seq s = noisy_sequence(48, 36, 4.f);
+  PartitionOptions part;
+  part.base_width = 60;
+  part.base_height = 45;
+  const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
+                                               s.f[2].trimap.cview()};
+  TemporalMattingOptions o;
+  o.partition = part;
+  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], part), tv, 3, plan_options(o, Device::CPU));
+  ASSERT_GE(plan.blocks.size(), 4u);
+  Frames f{};
+  for (int i = 0; i < 3; ++i) {
+    f.color[i] = s.f[i].color.cview();
+    f.trimap[i] = s.f[i].trimap.cview();
   }
-  EXPECT_LT(worst, 1e-5);
+  f.count = 3;
+  f.current = 1;
+  SolveParams p;
+  fill_mk_table(p, o.sigma);
+  p.max_iter = 5000;
+  p.tol = 1e-13;
+  SolveParams pf = p;
+  pf.factored_windows = true;
+  Image<float> alpha(48, 36, 0.f);
+  std::vector<double> x;
+  BlockSolveStats stats;
+  cpu::solve_blocks(plan, f, pf, alpha.view(), x, stats);
+  EXPECT_LT(worst_against_dense_solve(plan, f, p, x), 1e-5);
 }
 
 // Launch shapes outside what the kernels support are refused up front, on any machine.
@@ -148,7 +188,8 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
 
 // Every CUDA CG launch shape gives the CPU's solution: p and A p in global memory
 // (shared_vars 0), all in shared memory, the largest blocks in a concurrent 1024-thread launch,
-// and the largest blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each).
+// and the largest blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each);
+// with factored window records (the default) and with dense ones.
 TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
@@ -162,14 +203,15 @@ TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
   const std::vector<double> ref = solve(Device::CPU, {});
   const CudaCgLaunch shapes[] = {{512, 0, 0, 1024},    {256, 7168, 0, 1024},   {512, 7168, 3, 1024},
                                  {128, 0, 2, 1024},    {512, 4608, 3, 512, 8}, {256, 4608, 5, 1024, 4},
-                                 {512, 4608, 1, 64, 2}};
+                                 {512, 4608, 1, 64, 2}, {512, 4608, 0, 1024, 0, false},
+                                 {512, 0, 3, 512, 4, false}};
   for (const CudaCgLaunch& l : shapes) {
     const std::vector<double> x = solve(Device::CUDA, l);
     ASSERT_EQ(x.size(), ref.size());
     double worst = 0;
     for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - ref[i]));
     EXPECT_LT(worst, 1e-4) << "threads " << l.threads << " shared_vars " << l.shared_vars << " big_blocks "
-                           << l.big_blocks << " cluster " << l.cluster;
+                           << l.big_blocks << " cluster " << l.cluster << " factored " << l.factored_windows;
   }
 }
 

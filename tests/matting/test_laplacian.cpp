@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "kernels/matting/matting_impl.h"
@@ -72,8 +74,9 @@ TEST(MattingLaplacian, KnnWindowKeepsZeroRowSums) {
   for (int y = 2; y < 8; y += 3)
     for (int x = 2; x < 10; x += 3) {
       int idx[kWin];
-      double coef[kWinCoef];
-      build_window(WindowDesc{0, 1, x, y, kKnn}, b, f, p, idx, coef);
+      double rec[kWinCoef], coef[kWinCoef];
+      build_window(WindowDesc{0, 1, x, y, kKnn}, b, f, p, idx, rec);
+      window_coefficients(rec, window_is_dense(kKnn, p), coef);
       for (int i = 0; i < kWin; ++i) {
         ASSERT_GE(idx[i], 0);
         double s = 0;
@@ -132,6 +135,50 @@ TEST(MattingLaplacian, WeightedWindowIsTheWeightedColourLineFit) {
         Wd - Wd * X * (X.transpose() * Wd * X + E).inverse() * X.transpose() * Wd;
     for (int i = 0; i < kWin; ++i)
       for (int j = 0; j < kWin; ++j) EXPECT_NEAR(coef[tri_index(i, j)], ref(i, j), 1e-7) << eps;
+  }
+}
+
+TEST(MattingLaplacian, FactoredWindowIsTheDenseLaplacian) {
+  // The record the block CG streams (WindowFactor) against the dense triangle of window_laplacian
+  // (checked against the definitions above): every entry, and the product with a vector in which
+  // some pixels are absent (idx -1), for full and short windows, unit and MK-like weights, a
+  // near-flat window (the ill-conditioned case of eps 1e-7) and a scaled one.
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> byte(0, 255), level(100, 102);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = trial % 3 == 2 ? 6 : kWin;
+    const bool flat = trial % 4 == 3, weighted = trial % 2 == 1;
+    const double eps = trial < 6 ? 1e-7 : 1e-3, scale = trial % 5 == 4 ? 2.5 : 1.0;
+    Rgb8 px[kWin];
+    float col[kWin][3];
+    double w[kWin];
+    for (int i = 0; i < n; ++i) {
+      px[i] = flat ? Rgb8{std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))}
+                   : Rgb8{std::uint8_t(byte(rng)), std::uint8_t(byte(rng)), std::uint8_t(byte(rng))};
+      col[i][0] = to_unit(px[i].r), col[i][1] = to_unit(px[i].g), col[i][2] = to_unit(px[i].b);
+      w[i] = i == 0 ? 1.0 : double(float(0.1 + 0.9 * u(rng)));  // exact as float, as MK is
+    }
+    double dense[kWinCoef];
+    window_laplacian(col, n, eps, dense, weighted ? w : nullptr);
+    for (double& c : dense) c *= scale;
+    WindowFactor r;
+    window_factor(px, n, eps, weighted ? w : nullptr, scale, r);
+    double big = 0;
+    for (double c : dense) big = std::max(big, std::abs(c));
+    for (int i = 0; i < kWin; ++i)
+      for (int j = i; j < kWin; ++j)
+        EXPECT_NEAR(factor_entry(r, i, j), dense[tri_index(i, j)], 1e-9 * big) << trial << " " << i << j;
+    double x[kWin];
+    int idx[kWin];
+    for (int i = 0; i < kWin; ++i) {
+      x[i] = u(rng);
+      idx[i] = i >= n || (trial % 3 == 1 && i % 4 == 1) ? -1 : i;
+    }
+    double y_dense[kWin] = {}, y_factor[kWin] = {};
+    apply_window(idx, dense, x, [&](int k, double v) { y_dense[k] += v; });
+    apply_window_factor(idx, r, x, [&](int k, double v) { y_factor[k] += v; });
+    for (int i = 0; i < kWin; ++i) EXPECT_NEAR(y_factor[i], y_dense[i], 1e-9 * big * kWin) << trial << " " << i;
   }
 }
 

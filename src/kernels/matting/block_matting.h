@@ -4,7 +4,9 @@
 // Jacobi-preconditioned conjugate gradients, blocks in parallel (OpenMP threads on the CPU, one
 // CUDA thread block per image block on the GPU; the whole frame in one upload + three launches,
 // no per-block host round trips). Both backends run the same CG in double precision with the same
-// iteration limit and tolerance, so they agree to rounding (tests: 1e-4 max abs).
+// iteration limit and tolerance, so they agree to rounding (tests: 1e-4 max abs); the CPU applies
+// each window's Laplacian from its dense triangle, the GPU (by default) from its factored form,
+// the same matrix to rounding (matting_impl.h says why).
 #include <vector>
 
 #include "core/device.h"
@@ -53,6 +55,9 @@ struct CudaCgLaunch {
   // > 1: each of those `big_blocks` blocks runs on a cluster of this many thread blocks, one per
   // multiprocessor (Hopper thread-block clusters, at most 8), instead of on one.
   int cluster = 0;
+  // Window records in factored form (SolveParams::factored_windows): 160 instead of 360 bytes per
+  // window streamed every CG iteration. false: the dense records of the CPU backend.
+  bool factored_windows = true;
 };
 
 class BlockMattingSolver {

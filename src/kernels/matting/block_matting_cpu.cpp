@@ -82,7 +82,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       rep.push_back(w);
     }
   }
-  std::vector<double> coef(rep.size() * kWinCoef);
+  const std::size_t stride = std::size_t(window_record_size(params));
+  std::vector<double> coef(rep.size() * stride);
   auto cached_of = [&](const WindowDesc& wd) -> const KnnHits* {
     return wd.kind == kKnn ? &hits[slot[wd.t * plane + std::size_t(wd.y) * W + wd.x]] : nullptr;
   };
@@ -92,7 +93,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     const int w = rep[s];
     const WindowDesc& wd = plan.windows[w];
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin],
-                 &coef[std::size_t(s) * kWinCoef], &prior[std::size_t(w) * 2], cached_of(wd));
+                 &coef[std::size_t(s) * stride], &prior[std::size_t(w) * 2], cached_of(wd));
   }
 #pragma omp parallel for schedule(dynamic, 256)
   for (int w = 0; w < nw; ++w) {
@@ -101,6 +102,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin], nullptr,
                  &prior[std::size_t(w) * 2], cached_of(wd));
   }
+  std::vector<char> dense(nw);
+  for (int w = 0; w < nw; ++w) dense[w] = window_is_dense(plan.windows[w].kind, params);
   const auto t_windows = std::chrono::steady_clock::now();
   x.assign(plan.num_vars, 0.0);
   std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
@@ -126,14 +129,14 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
       for (int i = 0; i < kWin; ++i) {
         const int v = idx[std::size_t(w) * kWin + i];
-        if (v >= 0) dinv[v] += coef[std::size_t(cslot[w]) * kWinCoef + tri_index(i, i)];
+        if (v >= 0) dinv[v] += window_diagonal(&coef[cslot[w] * stride], dense[w], i);
       }
     for (int i = 0; i < n; ++i) dinv[o + i] = dinv[o + i] > 0 ? 1.0 / dinv[o + i] : 0.0;
     auto matvec = [&](const double* in, double* out) {
       for (int i = 0; i < n; ++i) out[o + i] = d[o + i] * in[o + i];
       for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
-        apply_window(&idx[std::size_t(w) * kWin], &coef[std::size_t(cslot[w]) * kWinCoef], in,
-                     [&](int v, double val) { out[v] += val; });
+        apply_window_record(&idx[std::size_t(w) * kWin], &coef[cslot[w] * stride], dense[w], in,
+                            [&](int v, double val) { out[v] += val; });
     };
     auto dot = [&](const double* a, const double* c) {
       double s = 0;

@@ -118,38 +118,35 @@ struct Vecs {
 
 struct WindowData {
   const int* __restrict__ idx;
-  const int* __restrict__ coef_ref;
-  const double* __restrict__ coef;
+  const int* __restrict__ coef_ref;  // record entry, or ~entry for a dense record (window_ref)
+  const double* __restrict__ coef;   // the record pool, `stride` doubles per entry
   const double* __restrict__ prior;
+  int stride;
 };
 
-// out[v - o] += (L_w in)[v] for every window of the block (apply_window's arithmetic, with the
-// block-local arrays in or out of shared memory). The window's indices and coefficients are
-// read-only for the whole solve (__ldg), so their loads are issued together.
+__device__ inline const double* window_rec(const WindowData& wd, int w, bool& dense) {
+  const int ref = __ldg(wd.coef_ref + w);
+  dense = ref < 0;
+  return wd.coef + std::size_t(dense ? ~ref : ref) * wd.stride;
+}
+
+// out[v - o] += (L_w in)[v] for every window of the block (apply_window_record's arithmetic, with
+// the block-local arrays in or out of shared memory; shared-memory atomics then).
 template <class Team>
 __device__ void window_products(const Team& team, const BlockDesc& blk, const WindowData& wd, const double* in,
                                 double* out) {
   const int o = blk.var_offset;
   for (int w = blk.win_offset + team.first(); w < blk.win_offset + blk.win_count; w += team.stride()) {
     const int* id = wd.idx + std::size_t(w) * kWin;
-    const double* c = wd.coef + std::size_t(__ldg(wd.coef_ref + w)) * kWinCoef;
+    bool dense;
+    const double* c = window_rec(wd, w, dense);
     int loc[kWin];
-    double xv[kWin];
-#pragma unroll
-    for (int i = 0; i < kWin; ++i) loc[i] = __ldg(id + i);
 #pragma unroll
     for (int i = 0; i < kWin; ++i) {
-      loc[i] = loc[i] >= 0 ? loc[i] - o : -1;
-      xv[i] = loc[i] >= 0 ? in[loc[i]] : 0.0;
+      const int k = __ldg(id + i);
+      loc[i] = k >= 0 ? k - o : -1;
     }
-#pragma unroll
-    for (int i = 0; i < kWin; ++i) {
-      if (loc[i] < 0) continue;
-      double acc = 0;
-#pragma unroll
-      for (int j = 0; j < kWin; ++j) acc += __ldg(c + tri_index(i, j)) * xv[j];
-      atomicAdd(out + loc[i], acc);
-    }
+    apply_window_record(loc, c, dense, in, [&](int k, double v) { atomicAdd(out + k, v); });
   }
 }
 
@@ -193,10 +190,11 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
   for (int i = team.first(); i < n; i += team.stride()) DI[i] = D[i];
   team.sync();
   for (int w = w0 + team.first(); w < w1; w += team.stride()) {
-    const double* c = wd.coef + std::size_t(wd.coef_ref[w]) * kWinCoef;
+    bool dense;
+    const double* c = window_rec(wd, w, dense);
     for (int i = 0; i < kWin; ++i) {
       const int k = wd.idx[std::size_t(w) * kWin + i];
-      if (k >= 0) atomicAdd(DI + (k - o), c[tri_index(i, i)]);
+      if (k >= 0) atomicAdd(DI + (k - o), window_diagonal(c, dense, i));
     }
   }
   team.sync();
@@ -313,9 +311,11 @@ std::vector<double> workspace_solution(const BlockMattingSolver::CudaWorkspace& 
   return x;
 }
 
-void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
+void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& method_params,
                   ImageView<float> alpha, BlockMattingSolver::CudaWorkspace& ws,
                   BlockSolveStats& stats, const CudaCgLaunch& launch) {
+  SolveParams params = method_params;
+  params.factored_windows = launch.factored_windows;
   const int nb = int(plan.blocks.size());
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
@@ -339,7 +339,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   ws.residuals.reserve(std::size_t(nb) * kBlockStats);
   double* base = ws.vecs.ptr;
   const Vecs v{base, base + nv, base + 2 * nv, base + 3 * nv, base + 4 * nv, base + 5 * nv, base + 6 * nv};
-  const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr};
+  const WindowData wd{ws.idx.ptr, ws.coef_ref.ptr, ws.coef.ptr, ws.prior.ptr, window_record_size(params)};
   const int smem = int(2 * max_shared * sizeof(double));
   // Launches the blocks order[first .. first + count) with `threads` threads on `stream`.
   auto launch_cg = [&](int first, int count, int threads, cudaStream_t stream) {

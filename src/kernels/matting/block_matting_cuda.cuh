@@ -48,7 +48,7 @@ struct BlockMattingSolver::CudaWorkspace {
   // Per (frame, pixel) of the whole image, written only where needed: the KNN neighbours searched
   // over the image, and the coefficients (+ prior) of the 3x3 and KNN windows of that pixel.
   DevBuf<kernels::matting::KnnHits> hits;
-  DevBuf<double> coef;   // coefficient pool, kWinCoef per entry: [spatial | knn | per-slot]
+  DevBuf<double> coef;   // window record pool (window_record_size doubles per entry): [spatial | knn | per-slot]
   DevBuf<double> pix_prior;
   // Per window slot: variable indices, coefficient entry in the pool, prior (weight, target).
   DevBuf<int> idx;

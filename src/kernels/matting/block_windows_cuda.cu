@@ -90,13 +90,17 @@ __global__ void pixel_windows_kernel(Frames f, SolveParams p, bool spatial, bool
        i += (long long)gridDim.x * blockDim.x) {
     const int t = int(i / plane);
     const int r = int(i - t * plane), y = r / W, x = r - y * W;
+    const std::size_t stride = std::size_t(window_record_size(p));
     if (knn && is_unknown(f.trimap[t](x, y)))
       build_window(WindowDesc{0, t, x, y, kKnn}, img, f, p, idx,
-                   coef + std::size_t(total + i) * kWinCoef, pix_prior + std::size_t(i) * 2, &hits[i]);
+                   coef + std::size_t(total + i) * stride, pix_prior + std::size_t(i) * 2, &hits[i]);
     if (spatial && x >= 1 && y >= 1 && x + 1 < W && y + 1 < H && touches_unknown(f.trimap[t], x, y))
-      build_window(WindowDesc{0, t, x, y, kSpatial}, img, f, p, idx, coef + std::size_t(i) * kWinCoef);
+      build_window(WindowDesc{0, t, x, y, kSpatial}, img, f, p, idx, coef + std::size_t(i) * stride);
   }
 }
+
+// A slot's reference into the record pool: the entry, or ~entry where the record is dense.
+__device__ int window_ref(long long entry, bool dense) { return dense ? ~int(entry) : int(entry); }
 
 struct SlotOut {
   int* idx;
@@ -129,12 +133,12 @@ __device__ void write_knn(const BlockDesc& b, int bi, const Frames& f, const Sol
   if (knn_cache_valid(h, x0, x1, y0, y1)) {
     idx[0] = var_index(b, t, x, y);
     for (int i = 0; i < kWin - 1; ++i) idx[1 + i] = i < h.count ? var_index(b, h.t[i], h.x[i], h.y[i]) : -1;
-    o.coef_ref[slot] = int(o.knn_base + key);
+    o.coef_ref[slot] = window_ref(o.knn_base + key, window_is_dense(kKnn, p));
     prior[0] = pix_prior[std::size_t(key) * 2];
     prior[1] = pix_prior[std::size_t(key) * 2 + 1];
     return;
   }
-  o.coef_ref[slot] = int(o.private_base + slot);
+  o.coef_ref[slot] = window_ref(o.private_base + slot, window_is_dense(kKnn, p));
   o.cut[atomicAdd(o.cut_count, 1)] = CutWindow{bi, t, x, y, slot};
 }
 
@@ -161,7 +165,7 @@ __global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParam
   for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
     const CutWindow c = o.cut[i];
     build_window(WindowDesc{c.block, c.t, c.x, c.y, kKnn}, blocks[c.block], f, p, o.idx + std::size_t(c.slot) * kWin,
-                 o.coef + std::size_t(o.private_base + c.slot) * kWinCoef, o.prior + std::size_t(c.slot) * 2,
+                 o.coef + std::size_t(o.private_base + c.slot) * window_record_size(p), o.prior + std::size_t(c.slot) * 2,
                  &cut_hits[i]);
   }
 }
@@ -244,7 +248,7 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   const std::size_t total = plane * frames.count;
   ws.hits.reserve(plan.knn_windows ? total : 1);
   ws.pix_prior.reserve(total * 2);
-  ws.coef.reserve((2 * total + cap) * kWinCoef);
+  ws.coef.reserve((2 * total + cap) * std::size_t(window_record_size(params)));
   ws.idx.reserve(cap * kWin);
   ws.coef_ref.reserve(cap);
   ws.prior.reserve(cap * 2);

@@ -32,6 +32,52 @@ T3D_HD inline int tri_index(int i, int j) {
   return i * kWin - i * (i - 1) / 2 + (j - i);
 }
 
+// Weighted statistics of a window of n <= 9 colours col[i] in [0,1] with pixel weights w[i]
+// (null: all 1): W = sum w, weighted mean mu, d_i = I_i - mu, and the inverse of the weighted
+// covariance (normalised by W) plus eps/W Id, by its adjugate. Shared by both forms of the window
+// Laplacian below, so they agree to rounding.
+struct WindowMoments {
+  double wt[kWin];
+  double sw;
+  double mu[3];
+  double d[kWin][3];
+  double inv[3][3];
+};
+
+T3D_HD inline void window_moments(const float (*col)[3], int n, double eps, const double* w,
+                                  WindowMoments& m) {
+  m.sw = 0;
+  for (int i = 0; i < n; ++i) {
+    m.wt[i] = w ? w[i] : 1.0;
+    m.sw += m.wt[i];
+  }
+  for (int c = 0; c < 3; ++c) m.mu[c] = 0;
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) m.mu[c] += m.wt[i] * col[i][c];
+  for (int c = 0; c < 3; ++c) m.mu[c] /= m.sw;
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) m.d[i][c] = col[i][c] - m.mu[c];
+  double s[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double acc = 0;
+      for (int i = 0; i < n; ++i) acc += m.wt[i] * m.d[i][a] * m.d[i][b];
+      s[a][b] = acc / m.sw;
+    }
+  for (int a = 0; a < 3; ++a) s[a][a] += eps / m.sw;
+  const double c00 = s[1][1] * s[2][2] - s[1][2] * s[2][1];
+  const double c01 = s[0][2] * s[2][1] - s[0][1] * s[2][2];
+  const double c02 = s[0][1] * s[1][2] - s[0][2] * s[1][1];
+  const double c11 = s[0][0] * s[2][2] - s[0][2] * s[2][0];
+  const double c12 = s[0][2] * s[1][0] - s[0][0] * s[1][2];
+  const double c22 = s[0][0] * s[1][1] - s[0][1] * s[1][0];
+  const double det = s[0][0] * c00 + s[0][1] * (s[1][2] * s[2][0] - s[1][0] * s[2][2]) +
+                     s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
+  m.inv[0][0] = c00 / det, m.inv[0][1] = c01 / det, m.inv[0][2] = c02 / det;
+  m.inv[1][0] = c01 / det, m.inv[1][1] = c11 / det, m.inv[1][2] = c12 / det;
+  m.inv[2][0] = c02 / det, m.inv[2][1] = c12 / det, m.inv[2][2] = c22 / det;
+}
+
 // The n x n window Laplacian (n <= 9) of colours col[i] (in [0,1]) with pixel weights w[i]
 // (null: all 1), written to the upper triangle `coef` (kWinCoef entries, entries for indices >= n
 // left zero). It is the quadratic form of the weighted colour-line fit
@@ -44,46 +90,87 @@ T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, do
                                     const double* w = nullptr) {
   for (int k = 0; k < kWinCoef; ++k) coef[k] = 0.0;
   if (n <= 0) return;
-  double wt[kWin], sw = 0;
+  WindowMoments m;
+  window_moments(col, n, eps, w, m);
   for (int i = 0; i < n; ++i) {
-    wt[i] = w ? w[i] : 1.0;
-    sw += wt[i];
-  }
-  double mu[3] = {0, 0, 0};
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) mu[c] += wt[i] * col[i][c];
-  for (int c = 0; c < 3; ++c) mu[c] /= sw;
-  double d[kWin][3];
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) d[i][c] = col[i][c] - mu[c];
-  double s[3][3];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      double acc = 0;
-      for (int i = 0; i < n; ++i) acc += wt[i] * d[i][a] * d[i][b];
-      s[a][b] = acc / sw;
-    }
-  for (int a = 0; a < 3; ++a) s[a][a] += eps / sw;
-  // Inverse of the symmetric 3x3 by its adjugate.
-  const double c00 = s[1][1] * s[2][2] - s[1][2] * s[2][1];
-  const double c01 = s[0][2] * s[2][1] - s[0][1] * s[2][2];
-  const double c02 = s[0][1] * s[1][2] - s[0][2] * s[1][1];
-  const double c11 = s[0][0] * s[2][2] - s[0][2] * s[2][0];
-  const double c12 = s[0][2] * s[1][0] - s[0][0] * s[1][2];
-  const double c22 = s[0][0] * s[1][1] - s[0][1] * s[1][0];
-  const double det = s[0][0] * c00 + s[0][1] * (s[1][2] * s[2][0] - s[1][0] * s[2][2]) +
-                     s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
-  const double inv[3][3] = {{c00 / det, c01 / det, c02 / det},
-                            {c01 / det, c11 / det, c12 / det},
-                            {c02 / det, c12 / det, c22 / det}};
-  for (int i = 0; i < n; ++i) {
-    double m[3];
-    for (int a = 0; a < 3; ++a) m[a] = inv[a][0] * d[i][0] + inv[a][1] * d[i][1] + inv[a][2] * d[i][2];
+    double g[3];
+    for (int a = 0; a < 3; ++a)
+      g[a] = m.inv[a][0] * m.d[i][0] + m.inv[a][1] * m.d[i][1] + m.inv[a][2] * m.d[i][2];
     for (int j = i; j < n; ++j) {
-      const double q = m[0] * d[j][0] + m[1] * d[j][1] + m[2] * d[j][2];
-      coef[tri_index(i, j)] = (i == j ? wt[i] : 0.0) - wt[i] * wt[j] * (1.0 + q) / sw;
+      const double q = g[0] * m.d[j][0] + g[1] * m.d[j][1] + g[2] * m.d[j][2];
+      coef[tri_index(i, j)] = (i == j ? m.wt[i] : 0.0) - m.wt[i] * m.wt[j] * (1.0 + q) / m.sw;
     }
   }
+}
+
+// The same Laplacian (times `scale`) in factored form, what the block CG streams every iteration:
+//   L x = scale * (W x - (w / W) o (1 (w^T x) + D inv D^T (w o x))),  D = rows d_i,
+// i.e. the window's colours (bytes), weights, mean, the 6 entries of inv and two scalars: 160
+// bytes against the 360 of the dense triangle, and ~100 flops per product instead of 162. (The
+// CG is bound by the memory traffic of these records; results/gpu, matting README.)
+// d_i is recomputed from the colour bytes exactly as window_moments computes it.
+struct WindowFactor {
+  std::uint32_t rgb[kWin];  // r | g << 8 | b << 16; 0 for pixels i >= n
+  float wt[kWin];           // pixel weights (1 in 3x3 windows, MK in KNN windows; 0 for i >= n)
+  double mu[3];
+  double inv[6];            // symmetric inverse: 00 01 02 11 12 22
+  double f;                 // scale / W
+  double scale;
+};
+constexpr int kWinFactor = int(sizeof(WindowFactor) / sizeof(double));
+static_assert(sizeof(WindowFactor) == 20 * sizeof(double), "packed record of 160 bytes");
+
+T3D_HD inline float to_unit(std::uint8_t v) { return float(v) * (1.0f / 255.0f); }
+
+T3D_HD inline void unpack_unit(std::uint32_t rgb, double* c) {
+  c[0] = to_unit(std::uint8_t(rgb & 255u));
+  c[1] = to_unit(std::uint8_t((rgb >> 8) & 255u));
+  c[2] = to_unit(std::uint8_t((rgb >> 16) & 255u));
+}
+
+// Builds the factored record of the window of colours px[0..n-1] with weights w (null: all 1).
+T3D_HD inline void window_factor(const Rgb8* px, int n, double eps, const double* w, double scale,
+                                 WindowFactor& r) {
+  float col[kWin][3];
+  for (int i = 0; i < n; ++i) {
+    col[i][0] = to_unit(px[i].r);
+    col[i][1] = to_unit(px[i].g);
+    col[i][2] = to_unit(px[i].b);
+  }
+  WindowMoments m;
+  window_moments(col, n, eps, w, m);
+  for (int i = 0; i < kWin; ++i) {
+    r.rgb[i] = i < n ? std::uint32_t(px[i].r) | std::uint32_t(px[i].g) << 8 | std::uint32_t(px[i].b) << 16 : 0u;
+    r.wt[i] = i < n ? float(m.wt[i]) : 0.0f;
+  }
+  for (int c = 0; c < 3; ++c) r.mu[c] = m.mu[c];
+  r.inv[0] = m.inv[0][0], r.inv[1] = m.inv[0][1], r.inv[2] = m.inv[0][2];
+  r.inv[3] = m.inv[1][1], r.inv[4] = m.inv[1][2], r.inv[5] = m.inv[2][2];
+  r.f = scale / m.sw;
+  r.scale = scale;
+}
+
+// d_i of a record's pixel i, and inv d.
+T3D_HD inline void factor_d(const WindowFactor& r, int i, double* d) {
+  double c[3];
+  unpack_unit(r.rgb[i], c);
+  for (int k = 0; k < 3; ++k) d[k] = c[k] - r.mu[k];
+}
+T3D_HD inline void factor_inv_times(const WindowFactor& r, const double* v, double* u) {
+  u[0] = r.inv[0] * v[0] + r.inv[1] * v[1] + r.inv[2] * v[2];
+  u[1] = r.inv[1] * v[0] + r.inv[3] * v[1] + r.inv[4] * v[2];
+  u[2] = r.inv[2] * v[0] + r.inv[4] * v[1] + r.inv[5] * v[2];
+}
+
+// L(i, j) of a factored record (tests, and the Jacobi diagonal for i == j).
+T3D_HD inline double factor_entry(const WindowFactor& r, int i, int j) {
+  double di[3], dj[3], u[3];
+  factor_d(r, i, di);
+  factor_d(r, j, dj);
+  factor_inv_times(r, dj, u);
+  const double q = di[0] * u[0] + di[1] * u[1] + di[2] * u[2];
+  const double wi = r.wt[i], wj = r.wt[j];
+  return (i == j ? r.scale * wi : 0.0) - r.f * wi * wj * (1.0 + q);
 }
 
 // Weights the window Laplacian element-wise by mk (row-major n x n; the thesis' Hadamard product)
@@ -119,6 +206,30 @@ T3D_HD inline void apply_window(const int* idx, const double* coef, const double
     double acc = 0;
     for (int j = 0; j < kWin; ++j) acc += coef[tri_index(i, j)] * xv[j];
     add(idx[i], acc);
+  }
+}
+
+// apply_window for a factored record: y[idx[i]] += (L_w x)_i, the same product to rounding.
+template <class Add>
+T3D_HD inline void apply_window_factor(const int* idx, const WindowFactor& r, const double* x, Add add) {
+  double xv[kWin];
+  for (int i = 0; i < kWin; ++i) xv[i] = idx[i] >= 0 ? x[idx[i]] : 0.0;
+  double s = 0, v[3] = {0, 0, 0};
+  for (int i = 0; i < kWin; ++i) {
+    const double wx = double(r.wt[i]) * xv[i];
+    double d[3];
+    factor_d(r, i, d);
+    s += wx;
+    for (int k = 0; k < 3; ++k) v[k] += d[k] * wx;
+  }
+  double u[3];
+  factor_inv_times(r, v, u);
+  for (int i = 0; i < kWin; ++i) {
+    if (idx[i] < 0) continue;
+    double d[3];
+    factor_d(r, i, d);
+    const double wi = r.wt[i];
+    add(idx[i], r.scale * wi * xv[i] - r.f * wi * (s + (d[0] * u[0] + d[1] * u[1] + d[2] * u[2])));
   }
 }
 
@@ -178,10 +289,47 @@ struct SolveParams {
   int search_radius = 3;  // KNN candidates within +-radius px (and all frames) inside E
   int max_iter = 300;
   double tol = 1e-6;      // stop when |r| <= tol * max(|b|, lambda)
+  // Window records in factored form (see window_is_dense); set by the backend, not a method option.
+  bool factored_windows = false;
   float mk[kMkTable];     // exp(-d2 / (2 sigma^2)), built on the host
 };
 
-T3D_HD inline float to_unit(std::uint8_t v) { return float(v) * (1.0f / 255.0f); }
+// ----- window records: what build_window writes and the block CG reads ------------------------
+// With SolveParams::factored_windows (the CUDA backend's default) a window's record is its
+// WindowFactor (kWinFactor doubles), except for KNN windows weighted by the literal Hadamard
+// product (an ablation), which has no such factorisation; otherwise (the CPU backend) it is the
+// dense upper triangle (kWinCoef doubles). The CPU's CG works on cache-resident blocks and is
+// bound by arithmetic, where the dense product's 81 multiply-adds are cheaper than the factored
+// ~300 operations (measured: CG 383 vs 608 ms on matting/temporal_640x480/cpu); the GPU's is bound
+// by the traffic of the records. A pool of records has one stride, the larger where needed.
+T3D_HD inline bool window_is_dense(int kind, const SolveParams& p) {
+  return !p.factored_windows || (kind == kKnn && p.knn_weighting == kHadamardCentred);
+}
+T3D_HD inline int window_record_size(const SolveParams& p) {
+  return !p.factored_windows || p.knn_weighting == kHadamardCentred ? kWinCoef : kWinFactor;
+}
+// (The records live in a double array; a factored one is read through WindowFactor, whose
+// alignment is that of double.)
+T3D_HD inline const WindowFactor& as_factor(const double* rec) { return *reinterpret_cast<const WindowFactor*>(rec); }
+
+T3D_HD inline double window_diagonal(const double* rec, bool dense, int i) {
+  return dense ? rec[tri_index(i, i)] : factor_entry(as_factor(rec), i, i);
+}
+
+template <class Add>
+T3D_HD inline void apply_window_record(const int* idx, const double* rec, bool dense, const double* x, Add add) {
+  if (dense)
+    apply_window(idx, rec, x, add);
+  else
+    apply_window_factor(idx, as_factor(rec), x, add);
+}
+
+// The dense upper triangle of any record (tests and oracles).
+inline void window_coefficients(const double* rec, bool dense, double* coef) {
+  for (int i = 0; i < kWin; ++i)
+    for (int j = i; j < kWin; ++j)
+      coef[tri_index(i, j)] = dense ? rec[tri_index(i, j)] : factor_entry(as_factor(rec), i, j);
+}
 
 T3D_HD inline int var_index(const BlockDesc& b, int t, int x, int y) {
   return b.var_offset + t * b.ew * b.eh + (y - b.ey) * b.ew + (x - b.ex);
@@ -290,10 +438,11 @@ T3D_HD inline bool knn_cache_valid(const KnnHits& h, int x0, int x1, int y0, int
 // ties to the earlier candidate). `cached` (optional): the KNN neighbours of the window's pixel
 // searched over the whole image (knn_rect with b = null); used wherever they are exactly what the
 // search in the block would return (knn_cache_valid), else the block's search runs.
-// coef null: indices and prior only (a window whose coefficients are shared with an identical
-// window of another block). Returns whether the cached neighbours were used.
+// `rec`: the window's record (window_is_dense says which form; window_record_size(p) doubles);
+// null: indices and prior only (a window whose record is shared with an identical window of
+// another block). Returns whether the cached neighbours were used.
 T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const Frames& f,
-                                const SolveParams& p, int* idx, double* coef,
+                                const SolveParams& p, int* idx, double* rec,
                                 double* prior = nullptr, const KnnHits* cached = nullptr) {
   if (prior) prior[0] = prior[1] = 0.0;
   int px[kWin], py[kWin], pt[kWin];
@@ -327,26 +476,21 @@ T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const F
     }
     n = 1 + hits->count;
   }
-  float col[kWin][3];
-  for (int i = 0; i < n; ++i) {
-    const Rgb8 c = f.color[pt[i]](px[i], py[i]);
-    col[i][0] = to_unit(c.r);
-    col[i][1] = to_unit(c.g);
-    col[i][2] = to_unit(c.b);
-  }
-  if (w.kind == kSpatial) {
-    if (coef) window_laplacian(col, n, p.eps, coef);
-  } else if (p.knn_weighting == kColourLineWeights) {
+  Rgb8 px_col[kWin];
+  for (int i = 0; i < n; ++i) px_col[i] = f.color[pt[i]](px[i], py[i]);
+  double wt[kWin];
+  const double* weights = nullptr;  // null: unit weights
+  const double eps = w.kind == kKnn ? p.eps_knn : p.eps, scale = w.kind == kKnn ? p.knn_weight : 1.0;
+  if (w.kind == kKnn && p.knn_weighting == kColourLineWeights) {
     // MK's row of the window's own pixel as the weights of a weighted colour-line fit: the
     // affinity becomes (w w^T) o A, the Hadamard product with a rank-one kernel matrix, and a
     // blend of two colours stays exact (see window_laplacian).
-    double wt[kWin];
     for (int i = 0; i < n; ++i) {
       const int dx = px[i] - px[0], dy = py[i] - py[0], dt = pt[i] - pt[0];
       const int d2 = dx * dx + dy * dy + dt * dt;
       wt[i] = d2 < kMkTable ? double(p.mk[d2]) : 0.0;
     }
-    if (coef) window_laplacian(col, n, p.eps_knn, coef, wt);
+    weights = wt;
     // Temporal prior of the window's own pixel (current frame only): its nearest neighbour (by
     // feature) in the previous frame, if any, with weight prior_weight * MK; target the alpha
     // solved there (prior[0] = weight, prior[1] = weight * target, added to D and to the
@@ -359,19 +503,30 @@ T3D_HD inline bool build_window(const WindowDesc& w, const BlockDesc& b, const F
           prior[1] = p.prior_weight * wt[i] * double(f.prior(px[i], py[i]));
           break;
         }
-  } else if (coef) {
-    window_laplacian(col, n, p.eps_knn, coef);
-    float mk[kWin * kWin];
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        const int dx = px[i] - px[j], dy = py[i] - py[j], dt = pt[i] - pt[j];
-        const int d2 = dx * dx + dy * dy + dt * dt;
-        mk[i * kWin + j] = d2 < kMkTable ? p.mk[d2] : 0.0f;
-      }
-    weight_window(mk, n, coef);
   }
-  if (coef && w.kind == kKnn && p.knn_weight != 1.0)
-    for (int k = 0; k < kWinCoef; ++k) coef[k] *= p.knn_weight;
+  if (rec && !window_is_dense(w.kind, p)) {
+    window_factor(px_col, n, eps, weights, scale, *reinterpret_cast<WindowFactor*>(rec));
+  } else if (rec) {
+    float col[kWin][3];
+    for (int i = 0; i < n; ++i) {
+      col[i][0] = to_unit(px_col[i].r);
+      col[i][1] = to_unit(px_col[i].g);
+      col[i][2] = to_unit(px_col[i].b);
+    }
+    window_laplacian(col, n, eps, rec, weights);
+    if (w.kind == kKnn && p.knn_weighting == kHadamardCentred) {
+      float mk[kWin * kWin];
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const int dx = px[i] - px[j], dy = py[i] - py[j], dt = pt[i] - pt[j];
+          const int d2 = dx * dx + dy * dy + dt * dt;
+          mk[i * kWin + j] = d2 < kMkTable ? p.mk[d2] : 0.0f;
+        }
+      weight_window(mk, n, rec);
+    }
+    if (scale != 1.0)
+      for (int k = 0; k < kWinCoef; ++k) rec[k] *= scale;
+  }
   for (int i = 0; i < kWin; ++i) idx[i] = i < n ? var_index(b, pt[i], px[i], py[i]) : -1;
   return used_cache;
 }
