@@ -109,13 +109,15 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
   TemporalMatting tm;
   tm.set_cuda_launch(launch);
-  double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0;
+  double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0, slowest_us = 0, slowest_vars = 0, slowest_iter = 0;
   int step = 0;
   for (auto _ : state) {
     const int k = 1 + replay_source(step++, n - 2);  // interior frames: both neighbours exist
     benchmark::DoNotOptimize(tm.process({&c[k - 1], &t[k - 1]}, {&c[k], &t[k]}, {&c[k + 1], &t[k + 1]}, d));
     windows_ms += tm.stats().windows_ms, cg_ms += tm.stats().cg_ms, plan_ms += tm.last_plan_ms();
     iter += tm.stats().max_iterations;
+    slowest_us += tm.stats().slowest_block_us, slowest_vars += tm.stats().slowest_block_vars;
+    slowest_iter += tm.stats().slowest_block_iterations;
   }
   const double m = std::max(1, step);
   state.counters["blocks"] = double(tm.last_plan().blocks.size());
@@ -124,6 +126,11 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   state.counters["plan_ms"] = plan_ms / m;
   state.counters["windows_ms"] = windows_ms / m;
   state.counters["cg_ms"] = cg_ms / m;
+  if (d == Device::CUDA) {  // the block whose CG took longest, means over the frames
+    state.counters["slowest_us"] = slowest_us / m;
+    state.counters["slowest_vars"] = slowest_vars / m;
+    state.counters["slowest_iter"] = slowest_iter / m;
+  }
 }
 
 // The host part of a CUDA temporal matting frame on actor-1 trimaps (band union of the three

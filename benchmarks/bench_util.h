@@ -30,9 +30,9 @@ void register_on_devices(const std::string& name, F fn) {
 inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
   b->ArgNames({"threads", "shared_vars", "big_blocks", "big_threads", "cluster", "factored"});
   const std::vector<std::vector<std::int64_t>> shapes = {
-      {512, 4608, 0, 1024, 0, 0},  {512, 4608, 0, 1024, 0, 1}, {512, 4608, 8, 1024, 0, 1},
-      {512, 4608, 16, 512, 4, 1},  {512, 4608, 32, 512, 4, 1}, {512, 4608, 16, 512, 8, 1},
-      {512, 4608, 32, 512, 4, 0}};
+      {512, 4608, 0, 1024, 0, 0},  {512, 4608, 0, 1024, 0, 1}, {512, 6144, 0, 1024, 0, 1},
+      {512, 7168, 0, 1024, 0, 1},  {512, 4608, 8, 1024, 0, 1}, {512, 4608, 16, 512, 4, 1},
+      {512, 4608, 32, 512, 4, 1},  {512, 7168, 32, 512, 4, 1}, {512, 4608, 32, 512, 4, 0}};
   for (const auto& a : shapes) b->Args(a);
 }
 inline CudaCgLaunch cg_launch(const benchmark::State& s) {

@@ -112,12 +112,12 @@ struct SlotOut {
   int* cut_count;
 };
 
-__device__ void write_spatial(const BlockDesc& b, int t, int x, int y, int slot, long long key,
-                              const SlotOut& o) {
+__device__ void write_spatial(const BlockDesc& b, const SolveParams& p, int t, int x, int y, int slot,
+                              long long key, const SlotOut& o) {
   int k = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) o.idx[std::size_t(slot) * kWin + k++] = var_index(b, t, x + dx, y + dy);
-  o.coef_ref[slot] = int(key);
+  o.coef_ref[slot] = window_ref(key, window_is_dense(kSpatial, p));
   o.prior[std::size_t(slot) * 2] = o.prior[std::size_t(slot) * 2 + 1] = 0.0;
 }
 
@@ -212,7 +212,7 @@ __global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParam
         if (take) {
           const int slot = b.win_offset + count + warp_base[warp] + __popc(m & ((1u << lane) - 1u));
           const long long key = t * plane + (long long)y * W + x;
-          if (kind == kSpatial) write_spatial(b, t, x, y, slot, key, o);
+          if (kind == kSpatial) write_spatial(b, p, t, x, y, slot, key, o);
           else write_knn(b, int(blockIdx.x), f, p, t, x, y, slot, key, hits, pix_prior, o);
         }
         count += chunk_total;
