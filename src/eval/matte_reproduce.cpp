@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <utility>
 #include <map>
 #include <sstream>
 
@@ -376,50 +377,58 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     double cpu_ms;
     std::string bench;
   };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Stage 4 on CUDA is timed on actor-1 frames (the CPU row's sequence) and, as a lighter case, on
+  // the synthetic ellipse band of matting/temporal_640x480 (a thin band; ~28 CG iterations against
+  // actor-1's ~100): the table gives both and an online total with each.
   const std::vector<StageRow> stages{
       {"1. background modeling", st.background / nf, "foreground/background_640x480"},
       {"2. preprocessing (incl. upload)", (st.preprocess + st.upload) / nf, "foreground/preprocess_640x480"},
       {"3. trimap generation", st.trimap / nf, "foreground/trimap_640x480"},
-      {"4. temporal matting", ours.ms.at("temporal"), "matting/temporal_640x480"}};
-  // Stages 2-4 are summed into the online total, so their figures come from one run (card, commit).
-  const json gpu = gpu_cuda_entries(gpu_dir, {stages[1].bench, stages[2].bench, stages[3].bench});
+      {"4. temporal matting, actor-1 frames", ours.ms.at("temporal"), "matting/temporal_actor1_640x480"},
+      {"4'. temporal matting, synthetic ellipse band (CUDA only)", nan, "matting/temporal_640x480"}};
+  // Stages 2-4 are summed into the online totals, so their figures come from one run (card, commit).
+  const json gpu = gpu_cuda_entries(gpu_dir, {stages[1].bench, stages[2].bench, stages[3].bench, stages[4].bench});
   json table = {{"stages", json::array()}, {"gpu_files", gpu["files"]}, {"frames", st.frames},
                 {"sequence", specs.front().name}};
+  auto cuda_ms = [&](const std::string& bench) {
+    return gpu["ms"].contains(bench) ? gpu["ms"][bench].get<double>() : nan;
+  };
+  auto cells = [&](double ms, const char* missing) {
+    return std::isfinite(ms) ? fmt(ms, 4) + " | " + fmt(1000.0 / ms, 4) : std::string(missing) + " | -";
+  };
   std::ostringstream t41;
   t41 << "| stage | CPU ms | CPU fps | CUDA ms | CUDA fps |\n|---|---|---|---|---|\n";
-  double cpu_online = 0, gpu_online = 0;
-  bool gpu_all = true;
-  for (std::size_t i = 0; i < stages.size(); ++i) {
-    const StageRow& r = stages[i];
-    const bool have = gpu["ms"].contains(r.bench);
-    const double g = have ? gpu["ms"][r.bench].get<double>() : std::numeric_limits<double>::quiet_NaN();
-    if (i > 0) cpu_online += r.cpu_ms, gpu_online += have ? g : 0, gpu_all &= have;
-    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", r.cpu_ms}, {"cuda_ms", have ? json(g) : json(nullptr)},
-                               {"cuda_run", have ? gpu["commit"][r.bench] : json(nullptr)}});
-    t41 << "| " << r.name << " | " << fmt(r.cpu_ms, 4) << " | " << fmt(1000.0 / r.cpu_ms, 4) << " | "
-        << (have ? fmt(g, 4) : "not measured on this machine") << " | "
-        << (have ? fmt(1000.0 / g, 4) : "-") << " |\n";
+  for (const StageRow& r : stages) {
+    const double g = cuda_ms(r.bench);
+    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", std::isfinite(r.cpu_ms) ? json(r.cpu_ms) : json(nullptr)},
+                               {"cuda_ms", std::isfinite(g) ? json(g) : json(nullptr)},
+                               {"cuda_run", std::isfinite(g) ? gpu["commit"][r.bench] : json(nullptr)}});
+    t41 << "| " << r.name << " | " << cells(r.cpu_ms, "-") << " | " << cells(g, "not measured on this machine") << " |\n";
   }
-  t41 << "| online total (stages 2-4) | " << fmt(cpu_online, 4) << " | " << fmt(1000.0 / cpu_online, 4)
-      << " | " << (gpu_all ? fmt(gpu_online, 4) : "not measured on this machine") << " | "
-      << (gpu_all ? fmt(1000.0 / gpu_online, 4) : "-") << " |\n";
-  // The stage rows' CUDA figures come from simpler synthetic scenes; this row times all four
-  // stages as one loop on actor-1 frames (benchmarks/bench_pipeline.cpp). CPU: this run's
-  // stages 1-4 on the same sequence.
+  const double cpu_online = stages[1].cpu_ms + stages[2].cpu_ms + stages[3].cpu_ms;
+  const double gpu_front = cuda_ms(stages[1].bench) + cuda_ms(stages[2].bench);  // NaN if one is missing
+  const double gpu_online = gpu_front + cuda_ms(stages[3].bench);
+  const double gpu_online_ellipse = gpu_front + cuda_ms(stages[4].bench);
+  t41 << "| online total (stages 2-4), actor-1 frames | " << cells(cpu_online, "-") << " | "
+      << cells(gpu_online, "not measured on this machine") << " |\n";
+  t41 << "| online total (stages 2-4) with 4' | - | - | " << cells(gpu_online_ellipse, "not measured on this machine")
+      << " |\n";
+  // This row times all four stages as one loop on actor-1 frames (benchmarks/bench_pipeline.cpp).
+  // CPU: this run's stages 1-4 on the same sequence.
   {
     const std::string bench = "pipeline/online_actor1_640x480";
     const double cpu_all = cpu_online + stages[0].cpu_ms;
-    const bool have = gpu["ms"].contains(bench);
-    const double g = have ? gpu["ms"][bench].get<double>() : std::numeric_limits<double>::quiet_NaN();
-    t41 << "| whole pipeline on actor-1 frames (stages 1-4, one loop, transfers) | " << fmt(cpu_all, 4)
-        << " | " << fmt(1000.0 / cpu_all, 4) << " | " << (have ? fmt(g, 4) : "not measured on this machine")
-        << " | " << (have ? fmt(1000.0 / g, 4) : "-") << " |\n";
+    const double g = cuda_ms(bench);
+    t41 << "| whole pipeline on actor-1 frames (stages 1-4, one loop, transfers) | " << cells(cpu_all, "-") << " | "
+        << cells(g, "not measured on this machine") << " |\n";
     table["pipeline_cpu_ms"] = cpu_all;
-    table["pipeline_cuda_ms"] = have ? json(g) : json(nullptr);
-    table["pipeline_cuda_run"] = have ? gpu["commit"][bench] : json(nullptr);
+    table["pipeline_cuda_ms"] = std::isfinite(g) ? json(g) : json(nullptr);
+    table["pipeline_cuda_run"] = std::isfinite(g) ? gpu["commit"][bench] : json(nullptr);
   }
+  table["online_cuda_ms"] = std::isfinite(gpu_online) ? json(gpu_online) : json(nullptr);
+  table["online_cuda_ms_ellipse"] = std::isfinite(gpu_online_ellipse) ? json(gpu_online_ellipse) : json(nullptr);
   table["online_cpu_ms"] = cpu_online;
-  table["online_cuda_ms"] = gpu_all ? json(gpu_online) : json(nullptr);
   table["closed_form_cpu_ms"] = ours.ms.at("closed-form");
   write_result_json(out / "table_4_1.json", table, true);
   std::ofstream(out / "table_4_1.md")
@@ -514,8 +523,10 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     check(b + " clearly worse than temporal on MAD and grad (> 1.5x)",
           mv(b, "mad") > 1.5 * mv("temporal", "mad") && mv(b, "grad") > 1.5 * mv("temporal", "grad"),
           "MAD " + fmt(mv(b, "mad")) + ", grad " + fmt(mv(b, "grad")));
-  check("online pipeline (stages 2-4) >= 300 fps on the GPU", gpu_all && gpu_online > 0 && 1000.0 / gpu_online >= 300,
-        gpu_all ? fmt(1000.0 / gpu_online, 4) + " fps" : "not measured on this machine");
+  for (const auto& [what, ms] : {std::pair<std::string, double>{"actor-1 frames", gpu_online},
+                                 {"stage 4 on the synthetic ellipse band", gpu_online_ellipse}})
+    check("online pipeline (stages 2-4) >= 300 fps on the GPU, " + what, std::isfinite(ms) && 1000.0 / ms >= 300,
+          std::isfinite(ms) ? fmt(1000.0 / ms, 4) + " fps" : "not measured on this machine");
   const double secs = std::chrono::duration<double>(Clock::now() - t_start).count();
   json summary = {{"task", "reproduce_matte"}, {"quick", opt.quick}, {"scored_frames_per_actor", scored},
                   {"sequences", specs.size()}, {"checks", checks}, {"seconds", secs}};

@@ -4,7 +4,9 @@
 //    two composites (quick: actor-1 and one composite), every method;
 //  * table_4_1.md/json: ms and fps per stage (background modelling, preprocessing, trimap,
 //    matting) measured on the CPU in this run; CUDA columns from Google Benchmark JSON files
-//    (entries */cuda) in --gpu-results, else "not measured on this machine";
+//    (entries */cuda) in --gpu-results, else "not measured on this machine". Matting on CUDA is
+//    given on actor-1 frames (as the CPU row) and on the lighter synthetic ellipse band, with an
+//    online total for each;
 //  * fig_4_7.png (foregrounds composited over a new background with the F estimate),
 //    fig_4_8.png (ours vs bgsub, closed-form, freecam: boundary zoom-ins, three consecutive
 //    frames), fig_4_9.png (fusion ablation: trimaps and mattes for intersection/union/adaptive);
