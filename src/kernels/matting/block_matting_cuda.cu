@@ -130,34 +130,16 @@ __device__ inline const double* window_rec(const WindowData& wd, int w, bool& de
   return wd.coef + std::size_t(dense ? ~ref : ref) * wd.stride;
 }
 
-__device__ inline void prefetch_l1(const void* p) { asm volatile("prefetch.global.L1 [%0];" ::"l"(p)); }
-
 // out[v - o] += (L_w in)[v] for every window of the block (apply_window_record's arithmetic, with
-// the block-local arrays in or out of shared memory; shared-memory atomics then). Each thread
-// works through its windows one after the other, and a window's loads depend on each other
-// (reference -> record, indices -> gathered values), so a thread would wait for L2 at every
-// window: the next window's indices and record are prefetched into L1 while this one is applied.
+// the block-local arrays in or out of shared memory; shared-memory atomics then).
 template <class Team>
 __device__ void window_products(const Team& team, const BlockDesc& blk, const WindowData& wd, const double* in,
                                 double* out) {
   const int o = blk.var_offset;
-  const int w1 = blk.win_offset + blk.win_count;
-  int w = blk.win_offset + team.first();
-  int ref = w < w1 ? __ldg(wd.coef_ref + w) : 0;
-  for (; w < w1; w += team.stride()) {
-    const int wn = w + team.stride();
-    const int ref_next = wn < w1 ? __ldg(wd.coef_ref + wn) : 0;
-    if (wn < w1) {
-      const double* cn = wd.coef + std::size_t(ref_next < 0 ? ~ref_next : ref_next) * wd.stride;
-      const int* in_idx = wd.idx + std::size_t(wn) * kWin;
-      prefetch_l1(in_idx);
-      prefetch_l1(in_idx + kWin - 1);
-      for (int k = 0; k < wd.stride; k += 16) prefetch_l1(cn + k);  // every 128-byte line
-      prefetch_l1(cn + wd.stride - 1);
-    }
+  for (int w = blk.win_offset + team.first(); w < blk.win_offset + blk.win_count; w += team.stride()) {
     const int* id = wd.idx + std::size_t(w) * kWin;
-    const bool dense = ref < 0;
-    const double* c = wd.coef + std::size_t(dense ? ~ref : ref) * wd.stride;
+    bool dense;
+    const double* c = window_rec(wd, w, dense);
     int loc[kWin];
 #pragma unroll
     for (int i = 0; i < kWin; ++i) {
@@ -165,7 +147,6 @@ __device__ void window_products(const Team& team, const BlockDesc& blk, const Wi
       loc[i] = k >= 0 ? k - o : -1;
     }
     apply_window_record(loc, c, dense, in, [&](int k, double v) { atomicAdd(out + k, v); });
-    ref = ref_next;
   }
 }
 
