@@ -74,7 +74,11 @@ TEST_P(OnlineMattingTest, EveryFrameOnceInOrderAsTheExplicitComposition) {
     ASSERT_EQ(a.alpha.device(), Device::CPU);
     const Image<std::uint8_t> tri = fg[t].trimap.to(Device::CPU);
     unknown_frames += std::count(tri.data(), tri.data() + tri.size(), std::uint8_t(128)) > 0;
-    for (std::size_t i = 0; i < want.size(); ++i) ASSERT_EQ(a.alpha.data()[i], want.data()[i]) << t << " " << i;
+    // CPU: bit for bit. CUDA: the block CG adds window products with atomics, whose order (and so
+    // the last bits of a sum) differs between two launches of the same system; seen at 1 ulp.
+    const float tol = device() == Device::CPU ? 0.0f : 1e-6f;
+    for (std::size_t i = 0; i < want.size(); ++i)
+      ASSERT_LE(std::abs(a.alpha.data()[i] - want.data()[i]), tol) << t << " " << i;
   }
   EXPECT_GE(unknown_frames, kFrames - kBackground);  // the box frames were matted, not just labelled
 }
