@@ -6,13 +6,20 @@
 // needs two), so an iteration costs a handful of barriers. No per-block host round trips; the
 // solution stays on the device. Same algorithm, window order and stopping rule as the CPU
 // backend; only the order of floating-point sums differs (tests: alpha within 1e-4).
+// Window records are factored (WindowFactor, 160 bytes) unless CudaCgLaunch::factored_windows is
+// off: 13-20 % less CG time than the dense triangles (360 bytes), not the 2x that halving the
+// bytes would give if the CG streamed at the memory's rate. What we measured instead (results/gpu,
+// 2026-12-13): the slowest block sets a frame's CG time (actor-1: one block of ~6500 variables,
+// ~100 iterations, 11.2 of the CG's 11.7 ms); fewer threads per block, even with two or three
+// blocks per multiprocessor, is much slower; shared memory for its p and A p changes nothing; an
+// L1 prefetch of the next window was slower. A thread applies its windows one after another, each
+// with 9 atomic adds (shared memory: a compare-and-swap loop, ATOMS.CAST.SPIN.64 in the machine
+// code; global: a native ATOM.ADD.F64), so we read an iteration as bound by that chain's latency.
 // Optionally (CudaCgLaunch::cluster) the largest blocks each run on a thread-block cluster of
 // several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
-// blocks, cluster barriers, and the block sums combined through distributed shared memory. The
-// slowest block sets a frame's CG time, and on one multiprocessor its iteration is (we think; not
-// profiled) bound by that multiprocessor's share of the L2 bandwidth (the window coefficients are streamed every
-// iteration), so a cluster cuts that block's time (H200: 1.60 -> 0.98 ms); the frame gains only
-// 1-3 %, as the other blocks then fill the time (results/gpu, 67af400). Off by default.
+// blocks, cluster barriers, and the block sums combined through distributed shared memory. It cuts
+// the slowest block's time (H200: 1.60 -> 0.98 ms) but the frame gains only 1-3 %, as the other
+// blocks then fill the time (results/gpu, 67af400). Off by default.
 #include <algorithm>
 #include <vector>
 

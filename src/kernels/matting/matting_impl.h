@@ -9,7 +9,8 @@
 //    feature) in the block's 3-frame sub-volume; the affinities are weighted by
 //    MK(i,j) = exp(-dist3D(i,j)^2 / (2 sigma^2)), looked up in a host-built table indexed by the
 //    integer squared distance dx^2+dy^2+dt^2 (the same table on both backends).
-//  * apply_window: y += L_w x for one window (the matrix-free SpMV of the block CG).
+//  * apply_window / apply_window_factor: y += L_w x for one window from its dense triangle or its
+//    factored record (the matrix-free SpMV of the block CG; the CPU uses the first, CUDA the second).
 #include <cstdint>
 
 #include "core/hostdevice.h"
@@ -103,11 +104,12 @@ T3D_HD inline void window_laplacian(const float (*col)[3], int n, double eps, do
   }
 }
 
-// The same Laplacian (times `scale`) in factored form, what the block CG streams every iteration:
+// The same Laplacian (times `scale`) in factored form, what the CUDA block CG reads every
+// iteration:
 //   L x = scale * (W x - (w / W) o (1 (w^T x) + D inv D^T (w o x))),  D = rows d_i,
 // i.e. the window's colours (bytes), weights, mean, the 6 entries of inv and two scalars: 160
-// bytes against the 360 of the dense triangle, and ~100 flops per product instead of 162. (The
-// CG is bound by the memory traffic of these records; results/gpu, matting README.)
+// bytes against the 360 of the dense triangle, for about twice the arithmetic. Measured on the
+// GPU: CG 13-20 % faster than with the dense records (results/gpu, 2026-12-13 runs).
 // d_i is recomputed from the colour bytes exactly as window_moments computes it.
 struct WindowFactor {
   std::uint32_t rgb[kWin];  // r | g << 8 | b << 16; 0 for pixels i >= n
