@@ -137,23 +137,67 @@ __device__ inline const double* window_rec(const WindowData& wd, int w, bool& de
   return wd.coef + std::size_t(dense ? ~ref : ref) * wd.stride;
 }
 
-// out[v - o] += (L_w in)[v] for every window of the block (apply_window_record's arithmetic, with
-// the block-local arrays in or out of shared memory; shared-memory atomics then).
+// out[v - o] += (L_w in)[v] for every window of the block (apply_window_record_at's arithmetic,
+// with the block-local arrays in or out of shared memory; shared-memory atomics then).
+// A warp takes 32 consecutive windows, and the 3x3 windows of a row come in runs (consecutive
+// slots, centres one apart), whose outputs overlap: the left column of a window's 3x3 is the
+// middle column of the window before and the right column of the one before that. So each lane
+// of such a run adds those two neighbours' columns (warp shuffles) to its left column and issues
+// only its 3 atomics; a column goes out on its own only where the run ends. That is ~3 atomic
+// adds per 3x3 window instead of 9; KNN windows keep their 9. "3x3" is read off the indices (the
+// raster pattern around the centre), so the combination is exact for any window that has it.
 template <class Team>
 __device__ void window_products(const Team& team, const BlockDesc& blk, const WindowData& wd, const double* in,
                                 double* out) {
-  const int o = blk.var_offset;
-  for (int w = blk.win_offset + team.first(); w < blk.win_offset + blk.win_count; w += team.stride()) {
-    const int* id = wd.idx + std::size_t(w) * kWin;
-    bool dense;
-    const double* c = window_rec(wd, w, dense);
+  const int o = blk.var_offset, ew = blk.ew;
+  const unsigned full = 0xffffffffu;
+  const int lane = int(threadIdx.x & 31u);
+  const int w1 = blk.win_offset + blk.win_count;
+  // The loop runs while any lane of the warp has a window (team.stride() is a multiple of 32), so
+  // that every lane takes part in the shuffles.
+  for (int w = blk.win_offset + int(team.first()); w - lane < w1; w += int(team.stride())) {
+    const bool valid = w < w1;
     int loc[kWin];
+    double y[kWin];
+    for (int i = 0; i < kWin; ++i) loc[i] = -1, y[i] = 0.0;
+    if (valid) {
+      const int* id = wd.idx + std::size_t(w) * kWin;
+      bool dense;
+      const double* c = window_rec(wd, w, dense);
 #pragma unroll
-    for (int i = 0; i < kWin; ++i) {
-      const int k = __ldg(id + i);
-      loc[i] = k >= 0 ? k - o : -1;
+      for (int i = 0; i < kWin; ++i) {
+        const int k = __ldg(id + i);
+        loc[i] = k >= 0 ? k - o : -1;
+      }
+      apply_window_record_at(loc, c, dense, in, [&](int i, int, double v) { y[i] = v; });
     }
-    apply_window_record(loc, c, dense, in, [&](int k, double v) { atomicAdd(out + k, v); });
+    bool grid = valid;  // a 3x3 raster around loc[4]
+#pragma unroll
+    for (int i = 0; i < kWin; ++i) grid = grid && loc[i] == loc[4] + (i / 3 - 1) * ew + (i % 3 - 1);
+    const int centre = grid ? loc[4] : -2;
+    const int prev_centre = __shfl_up_sync(full, centre, 1);
+    // cons: this window continues the run of the window in the lane before.
+    const bool cons = grid && lane >= 1 && prev_centre == centre - 1;
+    const bool prev_cons = __shfl_up_sync(full, int(cons), 1) != 0 && lane >= 1;
+    const bool next_cons = __shfl_down_sync(full, int(cons), 1) != 0 && lane <= 30;
+    const bool next2_cons = __shfl_down_sync(full, int(cons), 2) != 0 && lane <= 29;
+#pragma unroll
+    for (int r = 0; r < 3; ++r) {
+      const double mid_prev = __shfl_up_sync(full, y[3 * r + 1], 1);
+      const double right_prev2 = __shfl_up_sync(full, y[3 * r + 2], 2);
+      if (!valid) continue;
+      if (!grid) {
+        for (int c = 0; c < 3; ++c)
+          if (loc[3 * r + c] >= 0) atomicAdd(out + loc[3 * r + c], y[3 * r + c]);
+        continue;
+      }
+      double left = y[3 * r];
+      if (cons) left += mid_prev;
+      if (cons && prev_cons) left += right_prev2;
+      atomicAdd(out + loc[3 * r], left);
+      if (!next_cons) atomicAdd(out + loc[3 * r + 1], y[3 * r + 1]);  // else the next lane's left
+      if (!(next_cons && next2_cons)) atomicAdd(out + loc[3 * r + 2], y[3 * r + 2]);
+    }
   }
 }
 
@@ -264,11 +308,12 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
   team.finish();
 }
 
-// Unbounded registers: 72, so at 512 threads one block per multiprocessor. A frame's CG time is
-// that of its slowest block, which runs faster alone on its multiprocessor: measured on the H100,
-// CG 2.0 ms per frame like this (ab1ada0..11d9b36) against 3.5 ms with __launch_bounds__(512)
-// (64 registers, two blocks per multiprocessor; adce42f) ...
-__global__ void cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+// At most 512 threads (the bound keeps the warp-combined window products within the 128 registers
+// a 512-thread block may have), so one block per multiprocessor. A frame's CG time is that of its
+// slowest block, which runs faster alone on its multiprocessor: measured on the H100, CG 2.0 ms
+// per frame with one block (ab1ada0..11d9b36) against 3.5 ms with 64 registers and two blocks per
+// multiprocessor (adce42f) ...
+__global__ void __launch_bounds__(512) cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
   cg_block(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
 }
@@ -281,7 +326,7 @@ __global__ void __launch_bounds__(1024)
 }
 
 // One image block per cluster (CudaCgLaunch::cluster thread blocks), vectors in global memory.
-__global__ void cg_cluster_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
+__global__ void __launch_bounds__(512) cg_cluster_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                                   WindowData wd, Vecs v, ImageView<float> alpha, double* stats) {
   __shared__ double partials[kClusterPartials];
   cg_block(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);

@@ -197,23 +197,29 @@ T3D_HD inline void weight_window(const float* mk, int n, double* coef) {
     for (int j = i; j < n; ++j) coef[tri_index(i, j)] = m[i][j] - row[i] - row[j] + all;
 }
 
-// y[idx[i]] += sum_j L(i,j) x[idx[j]] through `add(index, value)` (plain += on the CPU, an atomic
-// add on the GPU). Entries with idx < 0 are absent.
-template <class Add>
-T3D_HD inline void apply_window(const int* idx, const double* coef, const double* x, Add add) {
+// y[idx[i]] += sum_j L(i,j) x[idx[j]] through `add(i, idx[i], value)` (the window position i,
+// then the variable: plain += on the CPU, an atomic add or a combination with the neighbouring
+// windows' outputs on the GPU). Entries with idx < 0 are absent.
+template <class AddAt>
+T3D_HD inline void apply_window_at(const int* idx, const double* coef, const double* x, AddAt add) {
   double xv[kWin];
   for (int i = 0; i < kWin; ++i) xv[i] = idx[i] >= 0 ? x[idx[i]] : 0.0;
   for (int i = 0; i < kWin; ++i) {
     if (idx[i] < 0) continue;
     double acc = 0;
     for (int j = 0; j < kWin; ++j) acc += coef[tri_index(i, j)] * xv[j];
-    add(idx[i], acc);
+    add(i, idx[i], acc);
   }
 }
-
-// apply_window for a factored record: y[idx[i]] += (L_w x)_i, the same product to rounding.
+// The same through `add(idx[i], value)`.
 template <class Add>
-T3D_HD inline void apply_window_factor(const int* idx, const WindowFactor& r, const double* x, Add add) {
+T3D_HD inline void apply_window(const int* idx, const double* coef, const double* x, Add add) {
+  apply_window_at(idx, coef, x, [&](int, int k, double v) { add(k, v); });
+}
+
+// apply_window_at for a factored record: the same product to rounding.
+template <class AddAt>
+T3D_HD inline void apply_window_factor_at(const int* idx, const WindowFactor& r, const double* x, AddAt add) {
   double xv[kWin];
   for (int i = 0; i < kWin; ++i) xv[i] = idx[i] >= 0 ? x[idx[i]] : 0.0;
   double s = 0, v[3] = {0, 0, 0};
@@ -231,8 +237,12 @@ T3D_HD inline void apply_window_factor(const int* idx, const WindowFactor& r, co
     double d[3];
     factor_d(r, i, d);
     const double wi = r.wt[i];
-    add(idx[i], r.scale * wi * xv[i] - r.f * wi * (s + (d[0] * u[0] + d[1] * u[1] + d[2] * u[2])));
+    add(i, idx[i], r.scale * wi * xv[i] - r.f * wi * (s + (d[0] * u[0] + d[1] * u[1] + d[2] * u[2])));
   }
+}
+template <class Add>
+T3D_HD inline void apply_window_factor(const int* idx, const WindowFactor& r, const double* x, Add add) {
+  apply_window_factor_at(idx, r, x, [&](int, int k, double v) { add(k, v); });
 }
 
 // ----- block systems (one per image block of the trimap partition) -----------------------------
@@ -318,12 +328,16 @@ T3D_HD inline double window_diagonal(const double* rec, bool dense, int i) {
   return dense ? rec[tri_index(i, i)] : factor_entry(as_factor(rec), i, i);
 }
 
+template <class AddAt>
+T3D_HD inline void apply_window_record_at(const int* idx, const double* rec, bool dense, const double* x, AddAt add) {
+  if (dense)
+    apply_window_at(idx, rec, x, add);
+  else
+    apply_window_factor_at(idx, as_factor(rec), x, add);
+}
 template <class Add>
 T3D_HD inline void apply_window_record(const int* idx, const double* rec, bool dense, const double* x, Add add) {
-  if (dense)
-    apply_window(idx, rec, x, add);
-  else
-    apply_window_factor(idx, as_factor(rec), x, add);
+  apply_window_record_at(idx, rec, dense, x, [&](int, int k, double v) { add(k, v); });
 }
 
 // The dense upper triangle of any record (tests and oracles).
