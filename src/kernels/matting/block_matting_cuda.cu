@@ -14,7 +14,10 @@
 // blocks per multiprocessor, is much slower; shared memory for its p and A p changes nothing; an
 // L1 prefetch of the next window was slower. A thread applies its windows one after another, each
 // with 9 atomic adds (shared memory: a compare-and-swap loop, ATOMS.CAST.SPIN.64 in the machine
-// code; global: a native ATOM.ADD.F64), so we read an iteration as bound by that chain's latency.
+// code; global: a native ATOM.ADD.F64). Combining the overlapping outputs of a warp's consecutive
+// 3x3 windows before the atomics (window_products) cut the CG by 12-19 % (H100, 2f74962 against
+// c3b64b6: actor-1 11.73 -> 9.48 ms, ellipse band 1.70 -> 1.50 ms), so the atomics are a large
+// part of an iteration's cost.
 // Optionally (CudaCgLaunch::cluster) the largest blocks each run on a thread-block cluster of
 // several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
 // blocks, cluster barriers, and the block sums combined through distributed shared memory. It cuts
