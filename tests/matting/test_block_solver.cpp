@@ -64,6 +64,18 @@ Seq noisy_sequence(int w, int h, float noise) {
            test::soft_disk(w, h, h * 0.3f, 3.f, 3.f, noise, 3, 1.f)}};
 }
 
+// The three frames of `s` on the host, the middle one current.
+Frames host_frames(const Seq& s) {
+  Frames f{};
+  for (int i = 0; i < 3; ++i) {
+    f.color[i] = s.f[i].color.cview();
+    f.trimap[i] = s.f[i].trimap.cview();
+  }
+  f.count = 3;
+  f.current = 1;
+  return f;
+}
+
 }  // namespace
 
 class BlockSolver : public test::DeviceTest {};
@@ -99,13 +111,7 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
     ASSERT_EQ(plan.blocks[bi].ew, solved.blocks[bi].ew);
     ASSERT_EQ(plan.blocks[bi].var_offset, solved.blocks[bi].var_offset);
   }
-  Frames f{};
-  for (int i = 0; i < 3; ++i) {
-    f.color[i] = s.f[i].color.cview();
-    f.trimap[i] = s.f[i].trimap.cview();
-  }
-  f.count = 3;
-  f.current = 1;
+  const Frames f = host_frames(s);
   SolveParams p;
   p.eps = o.epsilon;
   p.lambda = o.lambda;
@@ -126,13 +132,7 @@ TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
   o.partition = part;
   const BlockPlan plan = build_block_plan(partition_trimap(tv[1], part), tv, 3, plan_options(o, Device::CPU));
   ASSERT_GE(plan.blocks.size(), 4u);
-  Frames f{};
-  for (int i = 0; i < 3; ++i) {
-    f.color[i] = s.f[i].color.cview();
-    f.trimap[i] = s.f[i].trimap.cview();
-  }
-  f.count = 3;
-  f.current = 1;
+  const Frames f = host_frames(s);
   SolveParams p;
   fill_mk_table(p, o.sigma);
   p.max_iter = 5000;
