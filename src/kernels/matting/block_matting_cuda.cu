@@ -174,7 +174,9 @@ __device__ void window_products(const Team& team, const BlockDesc& blk, const Wi
       }
       apply_window_record_at(loc, c, dense, in, [&](int i, int, double v) { y[i] = v; });
     }
-    bool grid = valid;  // a 3x3 raster around loc[4]
+    // A 3x3 raster around loc[4]. (All nine are then >= 0: loc[0] always is, a 3x3 window's
+    // corner or a KNN window's own pixel, and the raster's indices only grow from it.)
+    bool grid = valid;
 #pragma unroll
     for (int i = 0; i < kWin; ++i) grid = grid && loc[i] == loc[4] + (i / 3 - 1) * ew + (i % 3 - 1);
     const int centre = grid ? loc[4] : -2;
