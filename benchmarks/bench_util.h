@@ -24,7 +24,7 @@ void register_on_devices(const std::string& name, F fn) {
 }
 
 // The CUDA CG launch shapes that the matting sweeps time: one launch for all blocks (512 threads:
-// one block per multiprocessor at the kernel's ~100 registers; 256 or 128: two or three); the largest
+// one block per multiprocessor at the kernel's 128 registers; 256 or 128: two or three); the largest
 // blocks in a concurrent launch of their own; and those blocks each on a cluster of 4 or 8
 // thread blocks; each with factored window records (the default) and some with the dense ones
 // (CudaCgLaunch's fields in order).

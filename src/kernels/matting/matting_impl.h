@@ -312,8 +312,9 @@ struct SolveParams {
 // product (an ablation), which has no such factorisation; otherwise (the CPU backend) it is the
 // dense upper triangle (kWinCoef doubles). The CPU's CG works on cache-resident blocks and is
 // bound by arithmetic, where the dense product's 81 multiply-adds are cheaper than the factored
-// ~300 operations (measured: CG 383 vs 608 ms on matting/temporal_640x480/cpu); the GPU's is bound
-// by the traffic of the records. A pool of records has one stride, the larger where needed.
+// ~300 operations (measured: CG 383 vs 608 ms on matting/temporal_640x480/cpu); on the GPU the
+// smaller records gave 13-20 % (results/gpu, 2026-12-13). A pool of records has one stride, the
+// larger where needed.
 T3D_HD inline bool window_is_dense(int kind, const SolveParams& p) {
   return !p.factored_windows || (kind == kKnn && p.knn_weighting == kHadamardCentred);
 }
