@@ -26,14 +26,16 @@ void register_on_devices(const std::string& name, F fn) {
 // The CUDA CG launch shapes that the matting sweeps time: one launch for all blocks (512 threads:
 // one block per multiprocessor at the kernel's 128 registers; 256 or 128: two or three); the largest
 // blocks in a concurrent launch of their own; and those blocks each on a cluster of 4 or 8
-// thread blocks; each with factored window records (the default) and some with the dense ones
-// (CudaCgLaunch's fields in order).
+// thread blocks; each with factored window records (the default) and some with the dense ones;
+// and p, A p in global memory for every block (shared_vars 0: native global double atomics
+// instead of the shared-memory compare-and-swap loops) (CudaCgLaunch's fields in order).
 inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
   b->ArgNames({"threads", "shared_vars", "big_blocks", "big_threads", "cluster", "factored"});
   const std::vector<std::vector<std::int64_t>> shapes = {
       {512, 4608, 0, 1024, 0, 0}, {512, 4608, 0, 1024, 0, 1}, {256, 4608, 0, 1024, 0, 1},
       {128, 4608, 0, 1024, 0, 1}, {256, 2304, 0, 1024, 0, 1}, {512, 7168, 0, 1024, 0, 1},
-      {512, 4608, 8, 1024, 0, 1}, {512, 4608, 32, 512, 4, 1}, {512, 4608, 32, 512, 4, 0}};
+      {512, 4608, 8, 1024, 0, 1}, {512, 4608, 32, 512, 4, 1}, {512, 4608, 32, 512, 4, 0},
+      {512, 0, 0, 1024, 0, 1}};
   for (const auto& a : shapes) b->Args(a);
 }
 inline CudaCgLaunch cg_launch(const benchmark::State& s) {

@@ -64,7 +64,7 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
                  opt_.boundary_distance * opt_.boundary_distance};
   if (opt_.fusion == Fusion::Adaptive)
-    mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, d);
+    mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
     boundary_.set_zero();
   fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(), mask.view(), p, d);

@@ -1,5 +1,6 @@
 // Stage 3: boundary map, fusion, morphology and trimap on every device, against geometric
 // properties of rectangles and brute-force references written here, and the CPU backend.
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <utility>
@@ -38,7 +39,7 @@ TEST_P(TrimapTest, BoundaryOfARectangleIsItsOutline) {
   const auto m = rect(40, 30, 8, 6, 30, 22);
   Image<std::uint8_t> b(40, 30, device());
   const auto dm = on_device(m);
-  mask_boundary(dm.view(), b.view(), 4, device());
+  mask_boundary(dm.view(), b.view(), 4, BoundaryKernel::Symmetric, device());
   const auto hb = b.to(Device::CPU);
   const int wts[5] = {-1, -1, 6, -1, -1};
   const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
@@ -60,6 +61,49 @@ TEST_P(TrimapTest, BoundaryOfARectangleIsItsOutline) {
         ASSERT_EQ(hb(x, y) != 0, outline) << x << "," << y;
       }
     }
+}
+
+TEST_P(TrimapTest, ThesisKernelMarksTheEndsOfRunsAfterTwoBackgroundPixels) {
+  // The thesis' reading ([1,1,6,-1,-1] in {4, 8}): boundary exactly where some direction's
+  // 5-vector is [B,B,F,F,F] or [F,F,F,B,B] (the thesis' two patterns, matched literally here),
+  // on random masks; and still the 1-px outline of a rectangle away from its corners.
+  std::mt19937 rng(5);
+  std::bernoulli_distribution on(0.55);
+  Image<std::uint8_t> m(45, 33, std::uint8_t(0));
+  for (int y = 3; y < 30; ++y)
+    for (int x = 3; x < 42; ++x) m(x, y) = on(rng) ? 255 : 0;
+  const auto r = rect(45, 33, 6, 5, 38, 27);
+  const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  const Image<std::uint8_t>* masks[] = {&m, &r};
+  for (const Image<std::uint8_t>* mm : masks) {
+    Image<std::uint8_t> b(45, 33, device());
+    const auto dm = on_device(*mm);
+    mask_boundary(dm.view(), b.view(), 4, BoundaryKernel::Thesis, device());
+    const auto hb = b.to(Device::CPU);
+    int marked = 0;
+    for (int y = 0; y < 33; ++y)
+      for (int x = 0; x < 45; ++x) {
+        bool ref = false;
+        for (auto& dir : dirs) {
+          bool v[5];
+          for (int i = -2; i <= 2; ++i) {  // clamped to the image, as the kernel reads it
+            const int xx = std::clamp(x + i * dir[0], 0, 44), yy = std::clamp(y + i * dir[1], 0, 32);
+            v[i + 2] = (*mm)(xx, yy) != 0;
+          }
+          ref = ref || (!v[0] && !v[1] && v[2] && v[3] && v[4]) || (v[0] && v[1] && v[2] && !v[3] && !v[4]);
+        }
+        ASSERT_EQ(hb(x, y) != 0, ref) << x << "," << y;
+        marked += ref;
+        if (mm == &r) {
+          const bool near_corner = (std::abs(x - 6) < 3 || std::abs(x - 38) < 3) &&
+                                   (std::abs(y - 5) < 3 || std::abs(y - 27) < 3);
+          if (!near_corner) {
+            ASSERT_EQ(hb(x, y) != 0, r(x, y) && (x == 6 || x == 38 || y == 5 || y == 27)) << x << "," << y;
+          }
+        }
+      }
+    EXPECT_GT(marked, 50);  // the random mask has many such run ends
+  }
 }
 
 TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
@@ -138,9 +182,14 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     c.data()[i] = on(rng) ? 255 : 0;
     d.data()[i] = (i / 83) % 20 > 5 && (i % 83) % 30 > 4 ? 255 : (on(rng) ? 255 : 0);
   }
-  for (auto f : {Fusion::Intersection, Fusion::Union, Fusion::Adaptive}) {
+  const std::pair<Fusion, BoundaryKernel> modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric},
+                                                      {Fusion::Union, BoundaryKernel::Symmetric},
+                                                      {Fusion::Adaptive, BoundaryKernel::Symmetric},
+                                                      {Fusion::Adaptive, BoundaryKernel::Thesis}};
+  for (const auto& [f, kernel] : modes) {
     TrimapOptions o;
     o.fusion = f;
+    o.boundary_kernel = kernel;
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
     ref.process(c, d, rm, rt);

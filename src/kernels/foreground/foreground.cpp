@@ -88,9 +88,9 @@ void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
 }
 
 void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
-                   Device device) {
+                   BoundaryKernel kernel, Device device) {
   same_size(mask, boundary, "mask_boundary");
-  T3D_DISPATCH(device, mask_boundary, mask, boundary, dot);
+  T3D_DISPATCH(device, mask_boundary, mask, boundary, dot, kernel);
 }
 
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,

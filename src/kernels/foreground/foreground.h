@@ -37,7 +37,7 @@ void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
 
 // Stage 3 / 4.4.2-4.4.3.
 void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
-                   Device device);
+                   BoundaryKernel kernel, Device device);
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
                 ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
                 const FusionParams& p, Device device);
@@ -60,7 +60,7 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   void nmd_noise_bilateral(const ImageView<const std::uint16_t>*, const ImageView<const Rgb8>*, \
                            ImageView<const std::uint8_t>, ImageView<std::uint16_t>,            \
                            const BilateralTables&);                                            \
-  void mask_boundary(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int);             \
+  void mask_boundary(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, BoundaryKernel); \
   void fuse_masks(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&); \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \

@@ -87,6 +87,9 @@ struct BilateralTables {
   float range[256];                                      // exp(-d^2 / 2 r^2) per channel
 };
 
+// Depth-mask boundary kernels of the adaptive fusion (mask_impl.h, MaskBoundary, says which is which).
+enum class BoundaryKernel : int { Symmetric = 0, Thesis = 1 };
+
 // Mask fusion modes (thesis 4.4.2 and the ablation of Fig. 4.9).
 enum class Fusion : int { Intersection = 0, Union = 1, Adaptive = 2 };
 

@@ -5,8 +5,9 @@
 namespace t3d {
 namespace cpu {
 
-void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot) {
-  parallel_for_2d_cpu(mask.width, mask.height, kernels::MaskBoundary{mask, boundary, dot});
+void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
+                   BoundaryKernel kernel) {
+  parallel_for_2d_cpu(mask.width, mask.height, kernels::MaskBoundary{mask, boundary, dot, kernel});
 }
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
                 ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,

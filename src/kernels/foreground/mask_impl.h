@@ -18,15 +18,23 @@ T3D_HD inline int mask_at(ImageView<const std::uint8_t> m, int x, int y) {
   return m(clampi(x, 0, m.width - 1), clampi(y, 0, m.height - 1)) != 0 ? 1 : 0;
 }
 
-// Depth-mask boundary pixels: the 5x1 mask vector centred on the pixel, along the horizontal,
-// vertical and both diagonal directions, dotted with [-1,-1,6,-1,-1]; boundary where the result
-// equals `dot` in any direction. With 0/1 entries the product lies in -4..6: 4 means a foreground
-// centre with exactly two background pixels among the four others, e.g. [B,B,F,F,F] and
-// [F,F,F,B,B] (the thesis' patterns); the thesis' second value 8 cannot occur and is not used.
+// Depth-mask boundary pixels: the 5x1 mask vector m centred on the pixel, along the horizontal,
+// vertical and both diagonal directions, dotted with a kernel; boundary where the result marks it
+// in any direction. Two kernels (BoundaryKernel):
+//  - Symmetric, the reading: [-1,-1,6,-1,-1], boundary where the product equals `dot`
+//    (4). With 0/1 entries it lies in -4..6; 4 = a foreground centre with exactly two
+//    background pixels among the four others, any two of them (six patterns, among them
+//    [B,B,F,F,F] and [F,F,F,B,B]), and the thesis' second value 8 cannot occur.
+//  - Thesis: [1,1,6,-1,-1], boundary where the product is 4 or 8. The thesis (4.4.2) says that
+//    4 and 8 "can only be produced by [B,B,F,F,F] and [F,F,F,B,B], respectively", which holds for
+//    this kernel alone (the PDF's text lost the sign positions; two minus signs remain): 4 is the
+//    first pixel of a foreground run of >= 3 after two background pixels, 8 the last one before two.
+//    Isolated or two-pixel foreground runs and one-pixel gaps are no boundary.
 struct MaskBoundary {
   ImageView<const std::uint8_t> mask;
   ImageView<std::uint8_t> boundary;  // 255 boundary, 0 otherwise
-  int dot;
+  int dot;                           // Symmetric kernel's value
+  BoundaryKernel kernel;
 
   T3D_HD void operator()(int x, int y) const {
     const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
@@ -34,9 +42,14 @@ struct MaskBoundary {
     bool b = false;
     for (int i = 0; i < 4 && !b; ++i) {
       const int ux = dirs[i][0], uy = dirs[i][1];
-      const int s = mask_at(mask, x - 2 * ux, y - 2 * uy) + mask_at(mask, x - ux, y - uy) +
-                    mask_at(mask, x + ux, y + uy) + mask_at(mask, x + 2 * ux, y + 2 * uy);
-      b = 6 * c - s == dot;
+      const int before = mask_at(mask, x - 2 * ux, y - 2 * uy) + mask_at(mask, x - ux, y - uy);
+      const int after = mask_at(mask, x + ux, y + uy) + mask_at(mask, x + 2 * ux, y + 2 * uy);
+      if (kernel == BoundaryKernel::Thesis) {
+        const int v = 6 * c + before - after;
+        b = v == 4 || v == 8;
+      } else {
+        b = 6 * c - before - after == dot;
+      }
     }
     boundary(x, y) = b ? 255 : 0;
   }
