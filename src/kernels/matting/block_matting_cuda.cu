@@ -140,6 +140,21 @@ __device__ inline const double* window_rec(const WindowData& wd, int w, bool& de
   return wd.coef + std::size_t(dense ? ~ref : ref) * wd.stride;
 }
 
+// A factored record copied into registers by ten 16-byte loads (the pool comes from cudaMalloc,
+// 256-byte aligned, and records are 160 bytes apart, so every record is 16-byte aligned; the
+// plain field reads compiled to 29 separate 4- and 8-byte loads per window).
+__device__ inline WindowFactor load_factor(const double* rec) {
+  static_assert(sizeof(WindowFactor) == 10 * sizeof(uint4), "a factored record is ten 16-byte words");
+  union {
+    uint4 words[10];
+    WindowFactor f;
+  } u;
+  const uint4* src = reinterpret_cast<const uint4*>(rec);
+#pragma unroll
+  for (int k = 0; k < 10; ++k) u.words[k] = __ldg(src + k);
+  return u.f;
+}
+
 // out[v - o] += (L_w in)[v] for every window of the block (apply_window_record_at's arithmetic,
 // with the block-local arrays in or out of shared memory; shared-memory atomics then).
 // A warp takes 32 consecutive windows, and the 3x3 windows of a row come in runs (consecutive
@@ -172,7 +187,12 @@ __device__ void window_products(const Team& team, const BlockDesc& blk, const Wi
         const int k = __ldg(id + i);
         loc[i] = k >= 0 ? k - o : -1;
       }
-      apply_window_record_at(loc, c, dense, in, [&](int i, int, double v) { y[i] = v; });
+      if (dense) {
+        apply_window_record_at(loc, c, true, in, [&](int i, int, double v) { y[i] = v; });
+      } else {
+        const WindowFactor f = load_factor(c);
+        apply_window_factor_at(loc, f, in, [&](int i, int, double v) { y[i] = v; });
+      }
     }
     // A 3x3 raster around loc[4]. (All nine are then >= 0: loc[0] always is, a 3x3 window's
     // corner or a KNN window's own pixel, and the raster's indices only grow from it.)
@@ -213,7 +233,10 @@ constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, 
 // dinv in global memory (only p and A p, which the window products gather and scatter, are in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
-template <class Team>
+// kMayShare false: p and A p are in global memory for every block, known at compile time, so the
+// window products' loads and atomic adds are global ones (native double atomics in L2) rather
+// than generic ones that may hit shared memory.
+template <bool kMayShare, class Team>
 __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* blocks, const int* order,
                                          Frames frames, SolveParams params, WindowData wd, Vecs v,
                                          ImageView<float> alpha, double* stats, int shared_vars) {
@@ -224,7 +247,7 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
   const BlockDesc blk = blocks[bi];
   const int n = frames.count * blk.ew * blk.eh;
   const int o = blk.var_offset;
-  const bool in_shared = n <= shared_vars;  // (a cluster passes 0: its vectors are global)
+  const bool in_shared = kMayShare && n <= shared_vars;  // (clusters: global vectors)
   double* P = in_shared ? smem : v.p + o;
   double* AP = in_shared ? smem + n : v.ap + o;
   double* __restrict__ X = v.x + o;
@@ -318,30 +341,32 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
 // slowest block, which runs faster alone on its multiprocessor: measured on the H100, CG 2.0 ms
 // per frame with one block (ab1ada0..11d9b36) against 3.5 ms with 64 registers and two blocks per
 // multiprocessor (adce42f) ...
+// (kMayShare: CudaCgLaunch::shared_vars > 0.)
+template <bool kMayShare>
 __global__ void __launch_bounds__(512) cg_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                           WindowData wd, Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
-  cg_block(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+  cg_block<kMayShare>(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
 }
 
 // ... and a variant that fits 1024 threads (64 registers) for CudaCgLaunch::big_threads > 512.
 __global__ void __launch_bounds__(1024)
     cg_kernel_1024(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params, WindowData wd,
                    Vecs v, ImageView<float> alpha, double* stats, int shared_vars) {
-  cg_block(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
+  cg_block<true>(CtaTeam{}, blocks, order, frames, params, wd, v, alpha, stats, shared_vars);
 }
 
 // One image block per cluster (CudaCgLaunch::cluster thread blocks), vectors in global memory.
 __global__ void __launch_bounds__(512) cg_cluster_kernel(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                                   WindowData wd, Vecs v, ImageView<float> alpha, double* stats) {
   __shared__ double partials[kClusterPartials];
-  cg_block(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
+  cg_block<false>(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
 }
 
 __global__ void __launch_bounds__(1024)
     cg_cluster_kernel_1024(const BlockDesc* blocks, const int* order, Frames frames, SolveParams params,
                            WindowData wd, Vecs v, ImageView<float> alpha, double* stats) {
   __shared__ double partials[kClusterPartials];
-  cg_block(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
+  cg_block<false>(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
 }
 
 }  // namespace
@@ -401,7 +426,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   // Launches the blocks order[first .. first + count) with `threads` threads on `stream`.
   auto launch_cg = [&](int first, int count, int threads, cudaStream_t stream) {
     if (count <= 0) return;
-    auto kernel = threads > 512 ? cg_kernel_1024 : cg_kernel;
+    auto kernel = threads > 512 ? cg_kernel_1024 : (launch.shared_vars > 0 ? cg_kernel<true> : cg_kernel<false>);
     T3D_CUDA_CHECK(cudaFuncSetAttribute(kernel, cudaFuncAttributeMaxDynamicSharedMemorySize, smem));
     kernel<<<count, threads, smem, stream>>>(ws.blocks.ptr, ws.order.ptr + first, frames, params, wd, v, alpha,
                                              ws.residuals.ptr, launch.shared_vars);
