@@ -48,7 +48,7 @@ struct CudaCgLaunch {
   // 2 % slower on matting/temporal_640x480). The default kernel's 72 registers allow one
   // 512-thread block per multiprocessor, so this bound does not limit occupancy.
   int shared_vars = 4608;
-  // The `big_blocks` largest blocks in a launch of their own with `big_threads` threads (up to
+  // The `big_blocks` blocks with the most windows in a launch of their own with `big_threads` threads (up to
   // 1024), concurrent with the rest (0: one launch for all).
   int big_blocks = 0;
   int big_threads = 1024;

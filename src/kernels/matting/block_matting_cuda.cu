@@ -226,10 +226,27 @@ __device__ void window_products(const Team& team, const BlockDesc& blk, const Wi
   }
 }
 
+// order[rank] = b, blocks by window count, most first (ties: lower index first): the CG's launch
+// order and the choice of the big blocks. A block's CG costs about windows x iterations, and the
+// window count is known only here, on the device, after the enumeration; the extended rectangle's
+// area, which the host knows, is a poor proxy (on actor-1 frames the largest rectangles are the
+// top-level blocks with <= 100 unknowns, the cheapest). O(n^2) compares; n is a few hundred.
+__global__ void order_by_windows_kernel(const int* win_count, int nb, int* order) {
+  const int b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= nb) return;
+  const int mine = win_count[b];
+  int rank = 0;
+  for (int c = 0; c < nb; ++c) {
+    const int other = __ldg(win_count + c);
+    rank += other > mine || (other == mine && c < b);
+  }
+  order[rank] = b;
+}
+
 constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, time (us)
 
-// One thread block per image block; blocks are taken largest first (`order`) so that the big
-// systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d and
+// One thread block per image block; blocks are taken most windows first (`order`) so that the
+// costly systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d and
 // dinv in global memory (only p and A p, which the window products gather and scatter, are in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
@@ -402,16 +419,13 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const std::size_t nv = std::size_t(plan.num_vars);
   ws.num_vars = plan.num_vars;
   if (nb == 0) return;
-  // (Uploaded before the first launch: a pageable copy between launches would stall the host.)
-  std::vector<int> order(nb);
-  for (int b = 0; b < nb; ++b) order[b] = b;
-  auto size_of = [&](int b) { return plan.blocks[b].ew * plan.blocks[b].eh; };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size_of(a) > size_of(b); });
-  ws.order.upload(order);
   cudaEvent_t ev[3];
   for (cudaEvent_t& e : ev) T3D_CUDA_CHECK(cudaEventCreate(&e));
   T3D_CUDA_CHECK(cudaEventRecord(ev[0]));
   build_block_windows(plan, frames, params, ws);
+  ws.order.reserve(nb);
+  order_by_windows_kernel<<<(nb + 255) / 256, 256>>>(ws.win_count.ptr, nb, ws.order.ptr);
+  T3D_CUDA_CHECK(cudaGetLastError());
   T3D_CUDA_CHECK(cudaEventRecord(ev[1]));
   int max_shared = 0;  // the largest block that keeps p and A p in shared memory
   for (const BlockDesc& b : plan.blocks)

@@ -44,7 +44,7 @@ struct CutWindow {
 struct BlockMattingSolver::CudaWorkspace {
   DevBuf<kernels::matting::BlockDesc> blocks;  // win_offset: start of the block's window slots
   DevBuf<int> win_count;                       // windows of each block (written on the device)
-  DevBuf<int> order;                           // CG launch order: largest block first
+  DevBuf<int> order;                           // CG launch order: most windows first (on the device)
   // Per (frame, pixel) of the whole image, written only where needed: the KNN neighbours searched
   // over the image, and the coefficients (+ prior) of the 3x3 and KNN windows of that pixel.
   DevBuf<kernels::matting::KnnHits> hits;

@@ -255,6 +255,8 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   ws.cut.reserve(knn_cap);
   ws.cut_hits.reserve(knn_cap);
   ws.cut_count.reserve(1);
+  // (Zero also for a plan without windows: the CG's launch order is ranked by these counts.)
+  T3D_CUDA_CHECK(cudaMemset(ws.win_count.ptr, 0, std::size_t(std::max(nb, 1)) * sizeof(int)));
   if (cap == 0) return 0;
   T3D_CUDA_CHECK(cudaMemset(ws.cut_count.ptr, 0, sizeof(int)));
   const int threads = 128;
