@@ -44,10 +44,12 @@ struct BlockSolveStats {
 struct CudaCgLaunch {
   int threads = 512;        // threads per image block, a multiple of 32 in [32, 1024]
   // p and A p of a block live in shared memory up to this many variables (16 bytes each); larger
-  // blocks use global memory. 4608 (72 KB) measured best on the H100 (results/gpu, 5e7f772: 6144
-  // 2 % slower on matting/temporal_640x480). The default kernel's 72 registers allow one
-  // 512-thread block per multiprocessor, so this bound does not limit occupancy.
-  int shared_vars = 4608;
+  // blocks use global memory. 0 (the default): every block's in global memory, and a kernel
+  // compiled for that, whose window products use global loads and native double atomic adds
+  // (shared-memory double atomics are compare-and-swap loops). Measured on the H100 (results/gpu,
+  // 2026-12-13, the launch sweep of the 16-byte record loads' commit): actor-1 frames 9.22 ms with
+  // 0 against 9.60 ms with 4608 (72 KB, best of the shared sizes since 5e7f772) and 9.68 with 7168.
+  int shared_vars = 0;
   // The `big_blocks` blocks with the most windows in a launch of their own with `big_threads` threads (up to
   // 1024), concurrent with the rest (0: one launch for all).
   int big_blocks = 0;

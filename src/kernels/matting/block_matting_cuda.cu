@@ -141,8 +141,9 @@ __device__ inline const double* window_rec(const WindowData& wd, int w, bool& de
 }
 
 // A factored record copied into registers by ten 16-byte loads (the pool comes from cudaMalloc,
-// 256-byte aligned, and records are 160 bytes apart, so every record is 16-byte aligned; the
-// plain field reads compiled to 29 separate 4- and 8-byte loads per window).
+// 256-byte aligned, and in a pool of factored records they are 160 bytes apart, so each is
+// 16-byte aligned; the plain field reads compiled to 29 separate 4- and 8-byte loads per window).
+// H100, same call, f8f63bf -> this and the global-vector kernel below: actor-1 CG 9.48 -> 7.43 ms.
 __device__ inline WindowFactor load_factor(const double* rec) {
   static_assert(sizeof(WindowFactor) == 10 * sizeof(uint4), "a factored record is ten 16-byte words");
   union {
@@ -190,7 +191,9 @@ __device__ void window_products(const Team& team, const BlockDesc& blk, const Wi
       if (dense) {
         apply_window_record_at(loc, c, true, in, [&](int i, int, double v) { y[i] = v; });
       } else {
-        const WindowFactor f = load_factor(c);
+        // (Records of a pool with the dense stride, 360 bytes, are only 8-byte aligned: the
+        // 3x3 windows under kHadamardCentred; read field by field there.)
+        const WindowFactor f = wd.stride == kWinFactor ? load_factor(c) : as_factor(c);
         apply_window_factor_at(loc, f, in, [&](int i, int, double v) { y[i] = v; });
       }
     }
