@@ -187,8 +187,8 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
 }
 
 // Every CUDA CG launch shape gives the CPU's solution: p and A p in global memory
-// (shared_vars 0), all in shared memory, the largest blocks in a concurrent 1024-thread launch,
-// and the largest blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each);
+// (shared_vars 0), all in shared memory, the blocks with the most windows in a concurrent 1024-thread launch,
+// and those blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each);
 // with factored window records (the default) and with dense ones.
 TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";

@@ -1,9 +1,12 @@
 // CUDA backend of the block solver. Per frame: the windows of every block are built on the device
 // (block_windows_cuda.cu: distinct windows once, no host window list), then one thread block per
 // image block runs the Jacobi-PCG of block_cg_impl.h and writes the block's alpha. The search
-// direction p and the product A p live in shared memory when the block fits (window products are
-// shared-memory atomics then), block reductions use warp shuffles (two values fused where the CG
-// needs two), so an iteration costs a handful of barriers. No per-block host round trips; the
+// direction p and the product A p live in global memory (CudaCgLaunch::shared_vars 0, the default;
+// optionally in shared memory when the block fits, window products are shared-memory atomics
+// then), block reductions use warp shuffles (two values fused where the CG needs two), so an
+// iteration costs a handful of barriers. Profiled (Nsight Compute, results/gpu 2026-12-13): the
+// CG is latency-bound (36 % of the warp stalls wait on global loads) and one slow block sets a
+// frame's time; src/matting/README.md has the figures. No per-block host round trips; the
 // solution stays on the device. Same algorithm, window order and stopping rule as the CPU
 // backend; only the order of floating-point sums differs (tests: alpha within 1e-4).
 // Window records are factored (WindowFactor, 160 bytes) unless CudaCgLaunch::factored_windows is
@@ -18,8 +21,8 @@
 // 3x3 windows before the atomics (window_products) cut the CG by 12-19 % (H100, 2f74962 against
 // c3b64b6: actor-1 11.73 -> 9.48 ms, ellipse band 1.70 -> 1.50 ms), so the atomics are a large
 // part of an iteration's cost.
-// Optionally (CudaCgLaunch::cluster) the largest blocks each run on a thread-block cluster of
-// several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
+// Optionally (CudaCgLaunch::cluster) the blocks with the most windows each run on a thread-block
+// cluster of several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
 // blocks, cluster barriers, and the block sums combined through distributed shared memory. It cuts
 // the slowest block's time (H200: 1.60 -> 0.98 ms) but the frame gains only 1-3 %, as the other
 // blocks then fill the time (results/gpu, 67af400). Off by default.
@@ -449,7 +452,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
                                              ws.residuals.ptr, launch.shared_vars);
     T3D_CUDA_CHECK(cudaGetLastError());
   };
-  // The largest `count` blocks, one per cluster of launch.cluster thread blocks.
+  // The first `count` blocks of the order (most windows), one per cluster of launch.cluster thread blocks.
   auto launch_cluster = [&](int count, int threads, cudaStream_t stream) {
     if (count <= 0) return;
     auto kernel = threads > 512 ? cg_cluster_kernel_1024 : cg_cluster_kernel;
