@@ -28,8 +28,7 @@ void register_on_devices(const std::string& name, F fn) {
 // blocks in a concurrent launch of their own; and those blocks each on a cluster of 4 or 8
 // thread blocks; each with factored window records (the default) and some with the dense ones;
 // and p, A p in global memory for every block (shared_vars 0: native global double atomics
-// instead of the shared-memory compare-and-swap loops); and every block on a cluster of 2 or 4
-// (big_blocks above any block count) (CudaCgLaunch's fields in order).
+// instead of the shared-memory compare-and-swap loops) (CudaCgLaunch's fields in order).
 inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
   b->ArgNames({"threads", "shared_vars", "big_blocks", "big_threads", "cluster", "factored"});
   const std::vector<std::vector<std::int64_t>> shapes = {
@@ -37,7 +36,7 @@ inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
       {128, 4608, 0, 1024, 0, 1}, {256, 2304, 0, 1024, 0, 1}, {512, 7168, 0, 1024, 0, 1},
       {512, 4608, 8, 1024, 0, 1}, {512, 4608, 32, 512, 4, 1}, {512, 4608, 32, 512, 4, 0},
       {512, 0, 0, 1024, 0, 1}, {512, 4608, 16, 512, 4, 1}, {512, 4608, 8, 512, 8, 1},
-      {512, 4608, 4, 512, 8, 1}, {512, 0, 100000, 512, 2, 1}, {512, 0, 100000, 512, 4, 1}};
+      {512, 4608, 4, 512, 8, 1}};
   for (const auto& a : shapes) b->Args(a);
 }
 inline CudaCgLaunch cg_launch(const benchmark::State& s) {
