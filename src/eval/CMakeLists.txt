@@ -13,6 +13,6 @@ target_sources(tele3d_eval PRIVATE masks_metrics.cpp masks_eval.cpp)  # foregrou
 target_link_libraries(tele3d_eval PUBLIC tele3d_matting)  # foreground: stages 1-3
 target_sources(tele3d_eval PRIVATE matte_metrics.cpp)  # matting
 target_sources(tele3d_eval PRIVATE matte_methods.cpp matte_eval.cpp)  # matting2: eval matte
-target_sources(tele3d_eval PRIVATE matte_reproduce.cpp)  # matting3: reproduce matte
+target_sources(tele3d_eval PRIVATE matte_reproduce.cpp table_4_1.cpp)  # matting3: reproduce matte
 target_sources(tele3d_eval PRIVATE synthetic_io.cpp demo_report.cpp)  # lead: tele3d demo
 target_sources(tele3d_eval PRIVATE gpu_results.cpp)  # lead: recorded GPU runs, oldest first

@@ -23,6 +23,7 @@
 #include "eval/matte_methods.h"
 #include "eval/report.h"
 #include "eval/synthetic_io.h"
+#include "eval/table_4_1.h"
 #include "core/errors.h"
 #include "io/environment.h"
 #include "io/image_io.h"
@@ -242,22 +243,7 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
   return run;
 }
 
-// "CUDA: <stage> from <card, commit>" lines for Table 4.1 (the runs may differ per stage).
-std::string cuda_sources(const json& stages) {
-  std::ostringstream s;
-  s << "\nCUDA columns (recorded GPU runs in results/gpu, transfers counted as the thesis does):\n";
-  for (const json& r : stages)
-    s << "- " << r["stage"].get<std::string>() << ": "
-      << (r["cuda_run"].is_string() ? r["cuda_run"].get<std::string>() : std::string("not measured")) << "\n";
-  return s.str();
-}
-
-std::string fmt(double v, int prec = 3) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s << std::setprecision(prec) << v;
-  return s.str();
-}
+std::string fmt(double v, int prec = 3) { return format_significant(v, prec); }
 
 }  // namespace
 
@@ -372,72 +358,23 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
                                Fusion::Adaptive, true);
   const matting::StageTimes& st = ours.times;
   const double nf = std::max(1, st.frames);
-  struct StageRow {
-    std::string name;
-    double cpu_ms;
-    std::string bench;
-  };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  // Stage 4 on CUDA is timed on actor-1 frames (the CPU row's sequence) and, as a lighter case, on
-  // the synthetic ellipse band of matting/temporal_640x480 (a thin band; ~28 CG iterations against
-  // actor-1's ~100): the table gives both and an online total with each.
-  const std::vector<StageRow> stages{
-      {"1. background modeling", st.background / nf, "foreground/background_640x480"},
-      {"2. preprocessing (incl. upload)", (st.preprocess + st.upload) / nf, "foreground/preprocess_640x480"},
-      {"3. trimap generation", st.trimap / nf, "foreground/trimap_640x480"},
-      {"4. temporal matting, actor-1 frames", ours.ms.at("temporal"), "matting/temporal_actor1_640x480"},
-      {"4'. temporal matting, synthetic ellipse band (CUDA only)", nan, "matting/temporal_640x480"}};
+  Table41Cpu cpu;
+  cpu.sequence = specs.front().name;
+  cpu.cpu = io::environment_json().value("cpu", std::string("this machine"));
+  cpu.frames = st.frames;
+  cpu.matted = ours.matted;
+  cpu.background_ms = st.background / nf;
+  cpu.preprocess_ms = (st.preprocess + st.upload) / nf;
+  cpu.trimap_ms = st.trimap / nf;
+  cpu.temporal_ms = ours.ms.at("temporal");
+  cpu.closed_form_ms = ours.ms.at("closed-form");
   // Stages 2-4 are summed into the online totals, so their figures come from one run (card, commit).
-  const json gpu = gpu_cuda_entries(gpu_dir, {stages[1].bench, stages[2].bench, stages[3].bench, stages[4].bench});
-  json table = {{"stages", json::array()}, {"gpu_files", gpu["files"]}, {"frames", st.frames},
-                {"sequence", specs.front().name}};
-  auto cuda_ms = [&](const std::string& bench) {
-    return gpu["ms"].contains(bench) ? gpu["ms"][bench].get<double>() : nan;
-  };
-  auto cells = [&](double ms, const char* missing) {
-    return std::isfinite(ms) ? fmt(ms, 4) + " | " + fmt(1000.0 / ms, 4) : std::string(missing) + " | -";
-  };
-  std::ostringstream t41;
-  t41 << "| stage | CPU ms | CPU fps | CUDA ms | CUDA fps |\n|---|---|---|---|---|\n";
-  for (const StageRow& r : stages) {
-    const double g = cuda_ms(r.bench);
-    table["stages"].push_back({{"stage", r.name}, {"cpu_ms", std::isfinite(r.cpu_ms) ? json(r.cpu_ms) : json(nullptr)},
-                               {"cuda_ms", std::isfinite(g) ? json(g) : json(nullptr)},
-                               {"cuda_run", std::isfinite(g) ? gpu["commit"][r.bench] : json(nullptr)}});
-    t41 << "| " << r.name << " | " << cells(r.cpu_ms, "-") << " | " << cells(g, "not measured on this machine") << " |\n";
-  }
-  const double cpu_online = stages[1].cpu_ms + stages[2].cpu_ms + stages[3].cpu_ms;
-  const double gpu_front = cuda_ms(stages[1].bench) + cuda_ms(stages[2].bench);  // NaN if one is missing
-  const double gpu_online = gpu_front + cuda_ms(stages[3].bench);
-  const double gpu_online_ellipse = gpu_front + cuda_ms(stages[4].bench);
-  t41 << "| online total (stages 2-4), actor-1 frames | " << cells(cpu_online, "-") << " | "
-      << cells(gpu_online, "not measured on this machine") << " |\n";
-  t41 << "| online total (stages 2-4) with 4' | - | - | " << cells(gpu_online_ellipse, "not measured on this machine")
-      << " |\n";
-  // This row times all four stages as one loop on actor-1 frames (benchmarks/bench_pipeline.cpp).
-  // CPU: this run's stages 1-4 on the same sequence.
-  {
-    const std::string bench = "pipeline/online_actor1_640x480";
-    const double cpu_all = cpu_online + stages[0].cpu_ms;
-    const double g = cuda_ms(bench);
-    t41 << "| whole pipeline on actor-1 frames (stages 1-4, one loop, transfers) | " << cells(cpu_all, "-") << " | "
-        << cells(g, "not measured on this machine") << " |\n";
-    table["pipeline_cpu_ms"] = cpu_all;
-    table["pipeline_cuda_ms"] = std::isfinite(g) ? json(g) : json(nullptr);
-    table["pipeline_cuda_run"] = std::isfinite(g) ? gpu["commit"][bench] : json(nullptr);
-  }
-  table["online_cuda_ms"] = std::isfinite(gpu_online) ? json(gpu_online) : json(nullptr);
-  table["online_cuda_ms_ellipse"] = std::isfinite(gpu_online_ellipse) ? json(gpu_online_ellipse) : json(nullptr);
-  table["online_cpu_ms"] = cpu_online;
-  table["closed_form_cpu_ms"] = ours.ms.at("closed-form");
-  write_result_json(out / "table_4_1.json", table, true);
-  std::ofstream(out / "table_4_1.md")
-      << "CPU: measured in this run on " << specs.front().name << " (" << st.frames
-      << " frames through stages 1-3, " << ours.matted << " matted), "
-      << io::environment_json().value("cpu", std::string("this machine")) << ".\n\n"
-      << t41.str() << cuda_sources(table["stages"]) << "- whole pipeline on actor-1 frames: "
-      << (table["pipeline_cuda_run"].is_string() ? table["pipeline_cuda_run"].get<std::string>()
-                                                 : std::string("not measured")) << "\n";
+  const Table41 t41 = make_table_4_1(cpu, gpu_cuda_entries(gpu_dir, table_4_1_summed_benches()));
+  write_result_json(out / "table_4_1.json", t41.json, true);
+  std::ofstream(out / "table_4_1.md") << t41.markdown;
+  auto json_ms = [](const json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(); };
+  const double gpu_online = json_ms(t41.json["online_cuda_ms"]);
+  const double gpu_online_ellipse = json_ms(t41.json["online_cuda_ms_ellipse"]);
 
   // Fig. 4.7: input and composites over a new background (F estimate) for the last frames of
   // each evaluated sequence's first figure run (actor-1 here: three frames).
