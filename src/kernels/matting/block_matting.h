@@ -47,7 +47,7 @@ struct CudaCgLaunch {
   // blocks use global memory. 0 (the default): every block's in global memory, and a kernel
   // compiled for that, whose window products use global loads and native double atomic adds
   // (shared-memory double atomics are compare-and-swap loops). Measured on the H100 (results/gpu,
-  // 2026-12-13, the launch sweep of the 16-byte record loads' commit): actor-1 frames 9.22 ms with
+  // 2026-12-13, eb2253e's launch sweep): actor-1 frames 9.22 ms with
   // 0 against 9.60 ms with 4608 (72 KB, best of the shared sizes since 5e7f772) and 9.68 with 7168.
   int shared_vars = 0;
   // The `big_blocks` blocks with the most windows in a launch of their own with `big_threads` threads (up to

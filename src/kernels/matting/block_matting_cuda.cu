@@ -146,7 +146,8 @@ __device__ inline const double* window_rec(const WindowData& wd, int w, bool& de
 // A factored record copied into registers by ten 16-byte loads (the pool comes from cudaMalloc,
 // 256-byte aligned, and in a pool of factored records they are 160 bytes apart, so each is
 // 16-byte aligned; the plain field reads compiled to 29 separate 4- and 8-byte loads per window).
-// H100, same call, f8f63bf -> this and the global-vector kernel below: actor-1 CG 9.48 -> 7.43 ms.
+// H100, same call, f8f63bf -> eb2253e (these loads and the launch order by window count):
+// actor-1 CG 9.49 -> 7.43 ms, nearly all from the loads (slowest block 9.04 -> 7.14 ms).
 __device__ inline WindowFactor load_factor(const double* rec) {
   static_assert(sizeof(WindowFactor) == 10 * sizeof(uint4), "a factored record is ten 16-byte words");
   union {
@@ -252,8 +253,8 @@ __global__ void order_by_windows_kernel(const int* win_count, int nb, int* order
 constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, time (us)
 
 // One thread block per image block; blocks are taken most windows first (`order`) so that the
-// costly systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d and
-// dinv in global memory (only p and A p, which the window products gather and scatter, are in
+// costly systems do not end up in a last, nearly empty wave. The per-variable loops touch x, r, d
+// and dinv in global memory (p and A p, which the window products gather and scatter, may be in
 // shared memory); they are unrolled so that those loads overlap, and z = dinv r is recomputed
 // where needed rather than stored.
 // kMayShare false: p and A p are in global memory for every block, known at compile time, so the
