@@ -1,6 +1,6 @@
 #include "foreground_cli.h"
 
-#include <map>
+#include <string>
 
 namespace t3d::tools {
 
@@ -11,11 +11,14 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
   app.add_option("--split-margin-px", fo.preprocess.split_margin_px,
                  "shadow runs: only the rightmost round(width + margin) px are shadow (-1: off)");
-  app.add_option("--boundary-kernel", fo.trimap.boundary_kernel,
-                 "adaptive fusion: depth-mask boundary kernel, symmetric ([-1,-1,6,-1,-1] == 4, the issue's) "
-                 "or thesis ([1,1,6,-1,-1] in {4, 8})")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, BoundaryKernel>{
-          {"symmetric", BoundaryKernel::Symmetric}, {"thesis", BoundaryKernel::Thesis}}));
+  app.add_option_function<std::string>(
+         "--boundary-kernel",
+         [&fo](const std::string& v) {
+           fo.trimap.boundary_kernel = v == "thesis" ? BoundaryKernel::Thesis : BoundaryKernel::Symmetric;
+         },
+         "adaptive fusion: depth-mask boundary kernel, symmetric ([-1,-1,6,-1,-1] == 4, the issue's) "
+         "or thesis ([1,1,6,-1,-1] in {4, 8})")
+      ->check(CLI::IsMember({"symmetric", "thesis"}));
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
   app.add_option("--dilate-iterations", fo.trimap.dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
   auto& cs = fo.background.color_shadow;

@@ -76,6 +76,21 @@ TEST_F(CliMatte, WritesEveryOutputOfEveryFrame) {
   EXPECT_NE(run("matte --in " + seq.string() + " --out " + out), 0);
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --fusion union"), 0);
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --fusion nonsense"), 2);
+  // The thesis' boundary kernel runs and is recorded; an unknown kernel name is a usage error that
+  // names the option and leaves the folder as it was.
+  ASSERT_EQ(run("matte --stages trimap --in " + seq.string() + " --out " + out + " --force --boundary-kernel thesis",
+                &err),
+            0)
+      << err;
+  {
+    std::ifstream f(fs::path(out) / "matte.json");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    EXPECT_NE(ss.str().find("\"boundary_kernel\": \"thesis\""), std::string::npos) << ss.str();
+  }
+  EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --boundary-kernel diagonal", &err), 2);
+  EXPECT_NE(err.find("--boundary-kernel"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "trimap" / "000011.png"));
   fs::remove_all(out);
   fs::remove_all(seq);
 }

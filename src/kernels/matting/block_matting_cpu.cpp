@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/parallel_for_cpu.h"
 #include "kernels/matting/block_matting.h"
@@ -111,6 +113,11 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const int nb = int(plan.blocks.size());
   int max_it = 0;
   double max_res = 0;
+  // T3D_MATTING_PROFILE=1: phase times and system sizes per frame on stderr; 2: also each block's
+  // windows and CG iterations (its cost; src/matting/README.md, "where the work is").
+  const char* profile_env = std::getenv("T3D_MATTING_PROFILE");
+  const int profile = profile_env ? std::atoi(profile_env) : 0;
+  std::vector<int> block_iter(profile >= 2 ? nb : 0);
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res)
   for (int bi = 0; bi < nb; ++bi) {
     const BlockDesc& blk = plan.blocks[bi];
@@ -164,6 +171,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       for (int i = 0; i < n; ++i) p[o + i] = z[o + i] + beta * p[o + i];
     }
     max_it = std::max(max_it, st.iter);
+    if (profile >= 2) block_iter[bi] = st.iter;
     max_res = std::max(max_res, st.relative_residual());
     write_block_alpha(blk, frames, x.data(), alpha);
   }
@@ -172,6 +180,14 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   stats.cg_ms = std::chrono::duration<double, std::milli>(t_end - t_windows).count();
   stats.max_iterations = max_it;
   stats.max_rel_residual = max_res;
+  if (profile >= 1)
+    std::fprintf(stderr, "matting profile: windows %.3f ms, cg %.3f ms, blocks %d, vars %d, windows %d, max iterations %d\n",
+                 stats.windows_ms, stats.cg_ms, nb, plan.num_vars, nw, max_it);
+  for (int bi = 0; bi < int(block_iter.size()); ++bi) {
+    const BlockDesc& b = plan.blocks[bi];
+    std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d\n", bi, b.rw, b.rh,
+                 b.ew, b.eh, b.win_count, block_iter[bi]);
+  }
 }
 
 }  // namespace t3d::cpu
