@@ -27,6 +27,8 @@
 // the slowest block's time (H200: 1.60 -> 0.98 ms) but the frame gains only 1-3 %, as the other
 // blocks then fill the time (results/gpu, 67af400). Off by default.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include <cooperative_groups.h>
@@ -511,6 +513,19 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   stats.max_iterations = 0;
   stats.max_rel_residual = 0;
   stats.slowest_block_us = -1;
+  // T3D_MATTING_PROFILE=2: each block's size, windows, CG iterations and time on stderr (the
+  // CPU backend prints the same rows without the time).
+  const char* profile_env = std::getenv("T3D_MATTING_PROFILE");
+  if (profile_env && std::atoi(profile_env) >= 2) {
+    std::vector<int> wc(nb);
+    T3D_CUDA_CHECK(cudaMemcpy(wc.data(), ws.win_count.ptr, nb * sizeof(int), cudaMemcpyDeviceToHost));
+    for (int b = 0; b < nb; ++b) {
+      const BlockDesc& d = plan.blocks[b];
+      const double* sb = &st[std::size_t(kBlockStats) * b];
+      std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d, us %.1f\n", b,
+                   d.rw, d.rh, d.ew, d.eh, wc[b], int(sb[0]), sb[2]);
+    }
+  }
   for (int b = 0; b < nb; ++b) {
     const double* sb = &st[std::size_t(kBlockStats) * b];
     stats.max_iterations = std::max(stats.max_iterations, int(sb[0]));
