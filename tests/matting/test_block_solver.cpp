@@ -4,6 +4,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "device_test.h"
 #include "matting/temporal_matting.h"
@@ -76,6 +79,15 @@ Frames host_frames(const Seq& s) {
   return f;
 }
 
+// The host plan of the 48x36 noisy sequence with ~a dozen blocks (bigger blocks at this size).
+BlockPlan small_host_plan(const Seq& s, TemporalMattingOptions& o) {
+  o.partition.base_width = 60;
+  o.partition.base_height = 45;
+  const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
+                                               s.f[2].trimap.cview()};
+  return build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, plan_options(o, Device::CPU));
+}
+
 }  // namespace
 
 class BlockSolver : public test::DeviceTest {};
@@ -123,14 +135,8 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
 // dense oracle built from the dense records.
 TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
   const Seq s = noisy_sequence(48, 36, 4.f);
-  PartitionOptions part;
-  part.base_width = 60;
-  part.base_height = 45;
-  const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
-                                               s.f[2].trimap.cview()};
   TemporalMattingOptions o;
-  o.partition = part;
-  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], part), tv, 3, plan_options(o, Device::CPU));
+  const BlockPlan plan = small_host_plan(s, o);
   ASSERT_GE(plan.blocks.size(), 4u);
   const Frames f = host_frames(s);
   SolveParams p;
@@ -144,6 +150,59 @@ TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
   BlockSolveStats stats;
   cpu::solve_blocks(plan, f, pf, alpha.view(), x, stats);
   EXPECT_LT(worst_against_dense_solve(plan, f, p, x), 1e-5);
+}
+
+// T3D_MATTING_DUMP (the offline preconditioner study's input) writes the system the CPU solved:
+// the dumped matrix, right-hand side and solution equal the dense oracle's for that block.
+TEST(BlockSolverDump, DumpedSystemIsTheSolvedBlocksSystem) {
+  const Seq s = noisy_sequence(48, 36, 4.f);
+  TemporalMattingOptions o;
+  const BlockPlan plan = small_host_plan(s, o);
+  const Frames f = host_frames(s);
+  SolveParams p;
+  fill_mk_table(p, o.sigma);
+  const std::string path = ::testing::TempDir() + "t3d_block_dump.txt";
+  std::remove(path.c_str());
+  Image<float> alpha(48, 36, 0.f);
+  std::vector<double> x;
+  BlockSolveStats stats;
+  setenv("T3D_MATTING_DUMP", path.c_str(), 1);
+  cpu::solve_blocks(plan, f, p, alpha.view(), x, stats);
+  unsetenv("T3D_MATTING_DUMP");
+  std::FILE* in = std::fopen(path.c_str(), "r");
+  ASSERT_NE(in, nullptr) << "no dump written to " << path;
+  int n, ew, eh, frames, iters, windows, bi;
+  ASSERT_EQ(std::fscanf(in, "%d %d %d %d %d %d %d", &n, &ew, &eh, &frames, &iters, &windows, &bi), 7);
+  ASSERT_TRUE(bi >= 0 && bi < int(plan.blocks.size())) << bi;
+  EXPECT_EQ(ew, plan.blocks[bi].ew);
+  EXPECT_EQ(eh, plan.blocks[bi].eh);
+  EXPECT_EQ(windows, plan.blocks[bi].win_count);
+  EXPECT_EQ(n, 3 * ew * eh);
+  EXPECT_EQ(frames, 3);
+  EXPECT_GE(iters, 1);
+  Eigen::MatrixXd A_ref, A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b_ref, b(n), sol(n);
+  dense_system(plan, bi, f, p, A_ref, b_ref);
+  char tag[2];
+  while (std::fscanf(in, "%1s", tag) == 1) {
+    if (tag[0] == 'd') {
+      int i;
+      double d, rhs, x0, xi;
+      ASSERT_EQ(std::fscanf(in, "%d %lf %lf %lf %lf", &i, &d, &rhs, &x0, &xi), 5);
+      A(i, i) += d;
+      b(i) = rhs;
+      sol(i) = xi;
+    } else {
+      int r, c;
+      double v;
+      ASSERT_EQ(std::fscanf(in, "%d %d %lf", &r, &c, &v), 3);
+      A(r, c) += v;
+    }
+  }
+  std::fclose(in);
+  EXPECT_LT((A - A_ref).cwiseAbs().maxCoeff(), 1e-9 * A_ref.cwiseAbs().maxCoeff());
+  EXPECT_LT((b - b_ref).cwiseAbs().maxCoeff(), 1e-12);
+  for (int i = 0; i < n; ++i) ASSERT_EQ(sol(i), x[plan.blocks[bi].var_offset + i]) << i;
 }
 
 // Launch shapes outside what the kernels support are refused up front, on any machine.

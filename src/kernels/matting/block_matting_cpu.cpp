@@ -25,6 +25,51 @@ void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) 
   parallel_for_2d_cpu(alpha.width, alpha.height, TrimapAlpha{trimap, alpha});
 }
 
+namespace {
+
+// T3D_MATTING_DUMP=FILE (diagnostic): the system of the costliest block solved so far in this
+// process (windows x CG iterations) is written to FILE, so that preconditioners can be studied
+// offline (scripts/cg_precond_study.py reads it). Text: a header "n ew eh frames iterations
+// windows block", one line "d i D_ii b_i x0_i x_i" per variable (constraint weight incl. the prior,
+// right-hand side, warm start, solution), and one line "a row col value" per nonzero of each
+// window's matrix (duplicates add). Variables are block-local: frame-major, then rows of ew.
+struct BlockDump {
+  const BlockDesc& blk;
+  int block;
+  int n, frames, iterations;
+  const double *d, *b, *x0, *x;  // block-local
+  const int* idx;                // the block's first window's indices
+  const double* coef;
+  const int* cslot;              // from the block's first window on
+  std::size_t stride;
+  const char* dense;             // from the block's first window on
+};
+
+void dump_block_system(const char* path, const BlockDump& s, int num_vars) {
+  std::FILE* fo = std::fopen(path, "w");
+  if (!fo) return;
+  std::fprintf(fo, "%d %d %d %d %d %d %d\n", s.n, s.blk.ew, s.blk.eh, s.frames, s.iterations, s.blk.win_count,
+               s.block);
+  for (int i = 0; i < s.n; ++i)
+    std::fprintf(fo, "d %d %.17g %.17g %.17g %.17g\n", i, s.d[i], s.b[i], s.x0[i], s.x[i]);
+  std::vector<double> e(num_vars, 0.0);  // unit vector, by global variable index
+  const int o = s.blk.var_offset;
+  for (int w = 0; w < s.blk.win_count; ++w) {
+    const int* id = s.idx + std::size_t(w) * kWin;
+    for (int j = 0; j < kWin; ++j) {
+      if (id[j] < 0) continue;
+      e[id[j]] = 1.0;
+      apply_window_record(id, s.coef + s.cslot[w] * s.stride, s.dense[w], e.data(), [&](int v, double val) {
+        if (val != 0) std::fprintf(fo, "a %d %d %.17g\n", v - o, id[j] - o, val);
+      });
+      e[id[j]] = 0.0;
+    }
+  }
+  std::fclose(fo);
+}
+
+}  // namespace
+
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -118,6 +163,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const char* profile_env = std::getenv("T3D_MATTING_PROFILE");
   const int profile = profile_env ? std::atoi(profile_env) : 0;
   std::vector<int> block_iter(profile >= 2 ? nb : 0);
+  const char* dump_path = std::getenv("T3D_MATTING_DUMP");
+  static double dumped_cost = 0;  // (the process's costliest block so far)
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res)
   for (int bi = 0; bi < nb; ++bi) {
     const BlockDesc& blk = plan.blocks[bi];
@@ -131,6 +178,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       d[v] += pw;
       b[v] += prior[std::size_t(w) * 2 + 1];
     }
+    std::vector<double> x_start;  // the warm start (T3D_MATTING_DUMP)
+    if (dump_path) x_start.assign(x.begin() + o, x.begin() + o + n);
     // Jacobi preconditioner: D + diag(L).
     for (int i = 0; i < n; ++i) dinv[o + i] = d[o + i];
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
@@ -172,6 +221,18 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     }
     max_it = std::max(max_it, st.iter);
     if (profile >= 2) block_iter[bi] = st.iter;
+    if (dump_path) {
+      const double cost = double(blk.win_count) * st.iter;
+      const std::size_t w0 = std::size_t(blk.win_offset);
+#pragma omp critical(t3d_matting_dump)
+      if (cost > dumped_cost) {
+        dumped_cost = cost;
+        dump_block_system(dump_path,
+                          {blk, bi, n, frames.count, st.iter, &d[o], &b[o], x_start.data(), &x[o], &idx[w0 * kWin],
+                           coef.data(), &cslot[w0], stride, &dense[w0]},
+                          plan.num_vars);
+      }
+    }
     max_res = std::max(max_res, st.relative_residual());
     write_block_alpha(blk, frames, x.data(), alpha);
   }
@@ -185,8 +246,11 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
                  stats.windows_ms, stats.cg_ms, nb, plan.num_vars, nw, max_it);
   for (int bi = 0; bi < int(block_iter.size()); ++bi) {
     const BlockDesc& b = plan.blocks[bi];
-    std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d\n", bi, b.rw, b.rh,
-                 b.ew, b.eh, b.win_count, block_iter[bi]);
+    int unknown = 0;  // of the current frame's context (its share drives the iterations)
+    for (int y = b.ey; y < b.ey + b.eh; ++y)
+      for (int x = b.ex; x < b.ex + b.ew; ++x) unknown += is_unknown(frames.trimap[frames.current](x, y));
+    std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d, unknown %.3f\n", bi,
+                 b.rw, b.rh, b.ew, b.eh, b.win_count, block_iter[bi], unknown / double(b.ew * b.eh));
   }
 }
 
