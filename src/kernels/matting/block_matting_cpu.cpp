@@ -29,7 +29,7 @@ namespace {
 
 // T3D_MATTING_DUMP=FILE (diagnostic): the system of the costliest block solved so far in this
 // process (windows x CG iterations) is written to FILE, so that preconditioners can be studied
-// offline (scripts/cg_precond_study.py reads it). Text: a header "n ew eh frames iterations
+// offline (scripts/cg_study.py reads it). Text: a header "n ew eh frames iterations
 // windows block", one line "d i D_ii b_i x0_i x_i" per variable (constraint weight incl. the prior,
 // right-hand side, warm start, solution), and one line "a row col value" per nonzero of each
 // window's matrix (duplicates add). Variables are block-local: frame-major, then rows of ew.

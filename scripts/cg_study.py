@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Preconditioners for one block system of temporal matting, studied offline.
+"""The block CG of temporal matting, studied offline: preconditioners on one block system, and
+where the iterations and their time go over a run.
 
 Reads the file that `T3D_MATTING_DUMP=FILE` makes the CPU solver write (the costliest block of the
 run: see block_matting_cpu.cpp), rebuilds A = D + sum of the window matrices, and counts the PCG
@@ -10,11 +11,15 @@ of the current frame's unknowns falls over the Jacobi iterations. Needs numpy an
 
   T3D_MATTING_DUMP=/tmp/blk.txt build/bin/tele3d_bench \
       --benchmark_filter=matting/temporal_actor1_640x480/cpu --benchmark_min_time=30
-  /usr/bin/python3 scripts/cg_precond_study.py /tmp/blk.txt
+  /usr/bin/python3 scripts/cg_study.py /tmp/blk.txt
 
 With --profile FILE it instead bins the rows that T3D_MATTING_PROFILE=2 prints on stderr (CPU
 backend) by the unknown fraction of the block's current-frame context: blocks, mean CG
 iterations, mean windows and share of the CG work (windows x iterations).
+
+With --cuda-profile FILE it reads the rows the CUDA backend prints under T3D_MATTING_PROFILE=2
+(each block's windows, iterations and CG time) and fits the time of one iteration of a block
+(blocks of 20 iterations or more) to windows and variables by least squares.
 """
 import sys
 
@@ -186,8 +191,31 @@ def profile(path):
                   f"{(w[s] * it[s]).sum() / work:.2f} |")
 
 
+def cuda_profile(path):
+    import re
+    row = re.compile(r"matting block \d+: rect \d+x\d+, context (\d+)x(\d+), windows (\d+), iterations (\d+), us ([\d.]+)")
+    rows = np.array([[float(g) for g in m.groups()] for m in map(row.match, open(path)) if m])
+    ew, eh, w, it, us = rows.T
+    nvars = 3 * ew * eh
+    s = it >= 20
+    per = us[s] / it[s]
+    x = np.c_[np.ones(s.sum()), w[s], nvars[s]]
+    c, *_ = np.linalg.lstsq(x, per, rcond=None)
+    r2 = 1 - ((per - x @ c) ** 2).sum() / ((per - per.mean()) ** 2).sum()
+    print(f"{len(rows)} blocks, {s.sum()} with >= 20 iterations")
+    print(f"us per iteration = {c[0]:.2f} + {c[1] * 1e3:.1f} ns x windows + {c[2] * 1e3:.1f} ns x variables (R^2 {r2:.3f})")
+    print("| windows | blocks | us per iteration (median) | ns per window and iteration (median) |")
+    print("|---|---|---|---|")
+    for lo, hi in [(0, 1000), (1000, 2000), (2000, 4000), (4000, 6000), (6000, 10000)]:
+        q = s & (w >= lo) & (w < hi)
+        if q.any():
+            print(f"| {lo}-{hi} | {q.sum()} | {np.median(us[q] / it[q]):.1f} | {np.median(us[q] / it[q] / w[q]) * 1e3:.1f} |")
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 2 and sys.argv[1] == "--profile":
         profile(sys.argv[2])
+    elif len(sys.argv) > 2 and sys.argv[1] == "--cuda-profile":
+        cuda_profile(sys.argv[2])
     else:
         main(sys.argv[1] if len(sys.argv) > 1 else "/tmp/blk.txt")
