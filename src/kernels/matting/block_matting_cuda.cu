@@ -22,8 +22,8 @@
 // c3b64b6: actor-1 11.73 -> 9.48 ms, ellipse band 1.70 -> 1.50 ms). Since then (ablation on the
 // H100, results/gpu/run-2026-12-13-h100-0ac0f95.md): the window products are 74 % of an
 // iteration and their atomics only 11 %; a block's iteration costs ~12 ns per window and ~6 ns
-// per variable on its multiprocessor, the window products' instruction stream at an issue rate
-// of 0.8 per cycle. Loading the next window's indices ahead (one round trip less) was slower.
+// per variable on its multiprocessor. Loading the next window's indices ahead (one round trip
+// less per window) was slower.
 // Optionally (CudaCgLaunch::cluster) the blocks with the most windows each run on a thread-block
 // cluster of several multiprocessors (Hopper): the same CG with its loops split over the cluster's thread
 // blocks, cluster barriers, and the block sums combined through distributed shared memory. It cuts
