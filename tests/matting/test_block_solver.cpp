@@ -181,7 +181,7 @@ TEST(BlockSolverDump, DumpedSystemIsTheSolvedBlocksSystem) {
   EXPECT_EQ(frames, 3);
   EXPECT_GE(iters, 1);
   Eigen::MatrixXd A_ref, A = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd b_ref, b(n), sol(n);
+  Eigen::VectorXd b_ref, b(n), sol(n), start(n);
   dense_system(plan, bi, f, p, A_ref, b_ref);
   char tag[2];
   while (std::fscanf(in, "%1s", tag) == 1) {
@@ -192,6 +192,7 @@ TEST(BlockSolverDump, DumpedSystemIsTheSolvedBlocksSystem) {
       A(i, i) += d;
       b(i) = rhs;
       sol(i) = xi;
+      start(i) = x0;
     } else {
       int r, c;
       double v;
@@ -202,7 +203,12 @@ TEST(BlockSolverDump, DumpedSystemIsTheSolvedBlocksSystem) {
   std::fclose(in);
   EXPECT_LT((A - A_ref).cwiseAbs().maxCoeff(), 1e-9 * A_ref.cwiseAbs().maxCoeff());
   EXPECT_LT((b - b_ref).cwiseAbs().maxCoeff(), 1e-12);
-  for (int i = 0; i < n; ++i) ASSERT_EQ(sol(i), x[plan.blocks[bi].var_offset + i]) << i;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(sol(i), x[plan.blocks[bi].var_offset + i]) << i;
+    double d, rhs, x0;  // the warm start: the trimap's (no previous frame here)
+    variable_constraint(plan.blocks[bi], f, p, i, &d, &rhs, &x0);
+    ASSERT_EQ(start(i), x0) << i;
+  }
 }
 
 // Launch shapes outside what the kernels support are refused up front, on any machine.

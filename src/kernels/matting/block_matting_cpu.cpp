@@ -47,7 +47,10 @@ struct BlockDump {
 
 void dump_block_system(const char* path, const BlockDump& s, int num_vars) {
   std::FILE* fo = std::fopen(path, "w");
-  if (!fo) return;
+  if (!fo) {
+    std::fprintf(stderr, "T3D_MATTING_DUMP: cannot write %s\n", path);
+    return;
+  }
   std::fprintf(fo, "%d %d %d %d %d %d %d\n", s.n, s.blk.ew, s.blk.eh, s.frames, s.iterations, s.blk.win_count,
                s.block);
   for (int i = 0; i < s.n; ++i)
@@ -247,8 +250,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   for (int bi = 0; bi < int(block_iter.size()); ++bi) {
     const BlockDesc& b = plan.blocks[bi];
     int unknown = 0;  // of the current frame's context (its share drives the iterations)
-    for (int y = b.ey; y < b.ey + b.eh; ++y)
-      for (int x = b.ex; x < b.ex + b.ew; ++x) unknown += is_unknown(frames.trimap[frames.current](x, y));
+    for (int py = b.ey; py < b.ey + b.eh; ++py)
+      for (int px = b.ex; px < b.ex + b.ew; ++px) unknown += is_unknown(frames.trimap[frames.current](px, py));
     std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d, unknown %.3f\n", bi,
                  b.rw, b.rh, b.ew, b.eh, b.win_count, block_iter[bi], unknown / double(b.ew * b.eh));
   }
