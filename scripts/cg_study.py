@@ -48,8 +48,9 @@ def load(path):
     return dict(n=n, ew=ew, eh=eh, frames=frames, iters=iters, windows=windows, d=d, b=b, x0=x0, xs=xs, A=a)
 
 
-def pcg(a, b, x0, minv, max_iter=5000):
-    """The solver's PCG (block_cg_impl.h): returns the solution and the iterations."""
+def pcg(a, b, x0, minv, max_iter=5000, each=None):
+    """The solver's PCG (block_cg_impl.h): returns the solution and the iterations. `each(k, x)`,
+    if given, sees the iterate before every iteration k."""
     x = x0.copy()
     r = b - a @ x
     z = minv(r)
@@ -58,6 +59,8 @@ def pcg(a, b, x0, minv, max_iter=5000):
     limit2 = TOL * TOL * max(b @ b, LAMBDA * LAMBDA)
     k = 0
     while k < max_iter and r @ r > limit2:
+        if each:
+            each(k, x)
         ap = a @ p
         step = rz / (p @ ap)
         x += step * p
@@ -157,23 +160,14 @@ def main(path):
               f"on unknowns {m[unknown].sum():.3f}")
 
     print("\nJacobi PCG: mean |x - x_exact| over the current frame's unknowns")
-    xk, r = x0.copy(), b - a @ x0
-    z = r / dg
-    p, rz = z.copy(), r @ (r / dg)
-    for k in range(0, 10000):
+    err = lambda xk: abs(xk - exact)[current & unknown].mean()
+
+    def every_40(k, xk):
         if k % 40 == 0:
-            print(f"  iteration {k}: {abs(xk - exact)[current & unknown].mean():.2e}")
-        if r @ r <= TOL * TOL * max(b @ b, LAMBDA * LAMBDA):
-            print(f"  iteration {k} (converged): {abs(xk - exact)[current & unknown].mean():.2e}")
-            break
-        ap = a @ p
-        step = rz / (p @ ap)
-        xk += step * p
-        r -= step * ap
-        z = r / dg
-        rz_new = r @ z
-        p = z + rz_new / rz * p
-        rz = rz_new
+            print(f"  iteration {k}: {err(xk):.2e}")
+
+    xk, k = pcg(a, b, x0, lambda r: r / dg, each=every_40)
+    print(f"  iteration {k} (converged): {err(xk):.2e}")
 
 
 def profile(path):
@@ -213,9 +207,12 @@ def cuda_profile(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) > 2 and sys.argv[1] == "--profile":
-        profile(sys.argv[2])
-    elif len(sys.argv) > 2 and sys.argv[1] == "--cuda-profile":
-        cuda_profile(sys.argv[2])
-    else:
-        main(sys.argv[1] if len(sys.argv) > 1 else "/tmp/blk.txt")
+    mode, path = (sys.argv[1], sys.argv[2]) if len(sys.argv) > 2 else ("", sys.argv[1] if len(sys.argv) > 1 else "")
+    if not path or mode not in ("", "--profile", "--cuda-profile"):
+        print("usage: cg_study.py DUMP_FILE | --profile FILE | --cuda-profile FILE", file=sys.stderr)
+        sys.exit(2)
+    try:
+        {"--profile": profile, "--cuda-profile": cuda_profile}.get(mode, main)(path)
+    except (OSError, ValueError, IndexError) as e:  # unreadable, or not the file the mode reads
+        print(f"cg_study.py: {path}: not a readable {mode or 'T3D_MATTING_DUMP'} file ({e})", file=sys.stderr)
+        sys.exit(3)
