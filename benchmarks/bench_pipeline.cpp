@@ -5,6 +5,10 @@
 // timed frames replay the frames with the person back and forth. Table 4.1 (reproduce matte)
 // reports it beside the per-stage cases, whose inputs are simpler synthetic scenes. Also temporal
 // matting alone on actor-1 trimaps, and its CUDA launch-shape sweep.
+// T3D_BENCH_TEMPORAL="temporal:key=value:..." (the method spec of `tele3d eval matte --methods`)
+// sets the temporal matting options of these cases, e.g. "temporal:band_union=0"; the spec is
+// each case's label in the results.
+#include <cstdlib>
 #include <optional>
 
 #include "bench_util.h"
@@ -17,6 +21,19 @@
 
 namespace {
 using namespace t3d;
+
+// The temporal matting options of the actor-1 cases (T3D_BENCH_TEMPORAL, else the defaults).
+const TemporalMattingOptions& bench_options() {
+  static const TemporalMattingOptions o = [] {
+    const char* spec = std::getenv("T3D_BENCH_TEMPORAL");
+    return spec ? parse_temporal_options(spec) : TemporalMattingOptions{};
+  }();
+  return o;
+}
+void label_options(benchmark::State& state) {
+  const char* spec = std::getenv("T3D_BENCH_TEMPORAL");
+  state.SetLabel(spec ? spec : "temporal");
+}
 
 struct Video {
   SequenceInfo info;
@@ -48,7 +65,8 @@ void online_actor(benchmark::State& state, Device d) {
   const std::vector<Frame>& video = actor_video().frames;
   matting::ForegroundOptions fo;
   fo.device = d;
-  matting::OnlineMatting online(info, fo);
+  matting::OnlineMatting online(info, fo, bench_options());
+  label_options(state);
   const int learn = online.foreground().background_frames();
   int index = 0;
   for (; index < learn; ++index) online.push(video[index]);  // learn the background
@@ -107,8 +125,9 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   std::vector<Image<Rgb8>> c;
   std::vector<Image<std::uint8_t>> t;
   for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
-  TemporalMatting tm;
+  TemporalMatting tm(bench_options());
   tm.set_cuda_launch(launch);
+  label_options(state);
   double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0, slowest_us = 0, slowest_vars = 0, slowest_iter = 0;
   int step = 0;
   for (auto _ : state) {
@@ -142,7 +161,7 @@ void temporal_plan_actor(benchmark::State& state) {
   Image<std::uint8_t> cur(h.trimap[k].width(), h.trimap[k].height(), Device::CPU);
   band_union(h.trimap[k].cview(), others, 2, cur.view(), Device::CPU);
   const ImageView<const std::uint8_t> tv[3] = {cur.cview(), cur.cview(), cur.cview()};
-  const TemporalMattingOptions o;
+  const TemporalMattingOptions& o = bench_options();
   const PlanOptions po = plan_options(o, Device::CUDA);
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }

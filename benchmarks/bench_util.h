@@ -36,7 +36,10 @@ inline void cg_launch_sweep(benchmark::internal::Benchmark* b) {
       {128, 4608, 0, 1024, 0, 1}, {256, 2304, 0, 1024, 0, 1}, {512, 7168, 0, 1024, 0, 1},
       {512, 4608, 8, 1024, 0, 1}, {512, 4608, 32, 512, 4, 1}, {512, 4608, 32, 512, 4, 0},
       {512, 0, 0, 1024, 0, 1}, {512, 4608, 16, 512, 4, 1}, {512, 4608, 8, 512, 8, 1},
-      {512, 4608, 4, 512, 8, 1}};
+      {512, 4608, 4, 512, 8, 1},
+      // clusters with p and A p in global memory (the default since eb2253e)
+      {512, 0, 1, 512, 8, 1}, {512, 0, 2, 512, 8, 1}, {512, 0, 4, 512, 8, 1}, {512, 0, 8, 512, 4, 1},
+      {512, 0, 16, 512, 4, 1}};
   for (const auto& a : shapes) b->Args(a);
 }
 inline CudaCgLaunch cg_launch(const benchmark::State& s) {

@@ -26,7 +26,7 @@ namespace {
 using namespace t3d;
 
 struct Args {
-  std::string scene = "actor-1", json, backend = "cuda";
+  std::string scene = "actor-1", json, backend = "cuda", method = "temporal";
   int loop_frames = 120, frames = 100000, every = 0, width = 640, height = 480;
   double warmup = 0.1;
   bool time_stages = false;
@@ -94,7 +94,7 @@ int run(const Args& a) {
   matting::ForegroundOptions fo;
   fo.device = device;
   fo.time_stages = a.time_stages;
-  matting::OnlineMatting online(info, fo);
+  matting::OnlineMatting online(info, fo, parse_temporal_options(a.method));
   online.set_cuda_launch(a.launch);
   const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
   SoakRecorder rec(every);
@@ -128,7 +128,7 @@ int run(const Args& a) {
   j["width"] = info.width;
   j["height"] = info.height;
   j["loop_frames"] = info.frames;
-  j["method"] = "temporal";
+  j["method"] = a.method;
   j["backend"] = to_string(device);
   j["every"] = every;
   j["cg_launch"] = {{"threads", a.launch.threads}, {"shared_vars", a.launch.shared_vars},
@@ -150,6 +150,7 @@ int main(int argc, char** argv) {
   app.add_option("--loop-frames", a.loop_frames, "frames of the loop video (default 120)");
   app.add_option("--frames", a.frames, "frames to run (default 100000)");
   app.add_option("--backend", a.backend, "cpu | cuda (default cuda)");
+  app.add_option("--method", a.method, "temporal matting spec, e.g. temporal:band_union=0 (default temporal)");
   app.add_option("--every", a.every, "frames per window (default one replay period)");
   app.add_option("--warmup", a.warmup, "fraction of frames excluded as warm-up (default 0.1)");
   app.add_option("--width", a.width, "frame width (default 640)");
@@ -166,6 +167,12 @@ int main(int argc, char** argv) {
   try {  // a launch shape the kernels cannot run is a usage error, found before the video is made
     BlockMattingSolver().set_cuda_launch(a.launch);
   } catch (const std::invalid_argument& e) {
+    std::cerr << "tele3d_soak: " << e.what() << '\n';
+    return 2;
+  }
+  try {  // and so is a bad method spec
+    parse_temporal_options(a.method);
+  } catch (const UsageError& e) {
     std::cerr << "tele3d_soak: " << e.what() << '\n';
     return 2;
   }

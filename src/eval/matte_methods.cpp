@@ -145,46 +145,6 @@ class InfoFlow : public MatteMethod {
   }
 };
 
-// "temporal:key=value:key=value" (or ',' is taken by --methods, so ':' separates the options).
-TemporalMattingOptions temporal_options(const std::string& spec) {
-  TemporalMattingOptions o;
-  std::size_t pos = spec.find(':');
-  while (pos != std::string::npos) {
-    const std::size_t next = spec.find(':', pos + 1);
-    const std::string kv = spec.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
-    const std::size_t eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("matting method '" + spec + "': expected key=value, got '" + kv + "'");
-    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-    double val = 0;
-    try {
-      std::size_t used = 0;
-      val = std::stod(v, &used);
-      if (used != v.size()) throw std::invalid_argument(v);
-    } catch (const std::exception&) {
-      throw UsageError("matting method '" + spec + "': '" + v + "' is not a number");
-    }
-    if (k == "previous_alpha_weight") o.previous_alpha_weight = val;
-    else if (k == "tol") o.tol = val;
-    else if (k == "max_iter") o.max_iter = int(val);
-    else if (k == "margin") o.margin = int(val);
-    else if (k == "max_margin") o.max_margin = int(val);
-    else if (k == "search_radius") o.search_radius = int(val);
-    else if (k == "neighbours") o.neighbours = int(val);
-    else if (k == "knn_epsilon") o.knn_epsilon = val;
-    else if (k == "knn_weight") o.knn_weight = val;
-    else if (k == "warm_start") o.warm_start = val != 0;
-    else if (k == "feature_blur") o.feature_blur = val != 0;
-    else if (k == "band_union") o.band_union = int(val);
-    else
-      throw UsageError("matting method '" + spec + "': unknown option '" + k +
-                       "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
-                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union)");
-    pos = next;
-  }
-  validate(o);
-  return o;
-}
-
 }  // namespace
 
 const std::vector<std::string>& matte_method_names() {
@@ -196,7 +156,7 @@ std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device d
   if (name == "bgsub") return std::make_unique<BgSub>();
   if (name == "closed-form") return std::make_unique<ClosedForm>(device);
   if (name == "temporal" || name.rfind("temporal:", 0) == 0)
-    return std::make_unique<Temporal>(device, temporal_options(name));
+    return std::make_unique<Temporal>(device, parse_temporal_options(name));
   if (name == "freecam") return std::make_unique<FreeCam>();
   if (name == "info-flow") return std::make_unique<InfoFlow>();
   throw UsageError("unknown matting method '" + name +

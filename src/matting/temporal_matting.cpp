@@ -35,6 +35,47 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
 
+TemporalMattingOptions parse_temporal_options(const std::string& spec) {
+  if (spec != "temporal" && spec.rfind("temporal:", 0) != 0)
+    throw UsageError("matting method '" + spec + "': expected temporal or temporal:key=value:...");
+  TemporalMattingOptions o;
+  std::size_t pos = spec.find(':');
+  while (pos != std::string::npos) {
+    const std::size_t next = spec.find(':', pos + 1);
+    const std::string kv = spec.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("matting method '" + spec + "': expected key=value, got '" + kv + "'");
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    double val = 0;
+    try {
+      std::size_t used = 0;
+      val = std::stod(v, &used);
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::exception&) {
+      throw UsageError("matting method '" + spec + "': '" + v + "' is not a number");
+    }
+    if (k == "previous_alpha_weight") o.previous_alpha_weight = val;
+    else if (k == "tol") o.tol = val;
+    else if (k == "max_iter") o.max_iter = int(val);
+    else if (k == "margin") o.margin = int(val);
+    else if (k == "max_margin") o.max_margin = int(val);
+    else if (k == "search_radius") o.search_radius = int(val);
+    else if (k == "neighbours") o.neighbours = int(val);
+    else if (k == "knn_epsilon") o.knn_epsilon = val;
+    else if (k == "knn_weight") o.knn_weight = val;
+    else if (k == "warm_start") o.warm_start = val != 0;
+    else if (k == "feature_blur") o.feature_blur = val != 0;
+    else if (k == "band_union") o.band_union = int(val);
+    else
+      throw UsageError("matting method '" + spec + "': unknown option '" + k +
+                       "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
+                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union)");
+    pos = next;
+  }
+  validate(o);
+  return o;
+}
+
 PlanOptions plan_options(const TemporalMattingOptions& opt, Device device) {
   PlanOptions po;
   po.margin = opt.margin;

@@ -49,6 +49,7 @@
 // The CG of the current frame starts from the previous alpha (warm_start).
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "core/device.h"
 #include "core/image.h"
@@ -89,6 +90,11 @@ struct TemporalMattingOptions {
 };
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
+
+// Options from a method spec "temporal:key=value:key=value" (the keys are the fields above, e.g.
+// "temporal:band_union=0:max_margin=6"; ':' separates them since ',' separates --methods), or
+// "temporal" alone (the defaults). Validated; UsageError naming the spec and the bad option.
+TemporalMattingOptions parse_temporal_options(const std::string& spec);
 
 // The block plan's options of a temporal matting frame on `device` (the CPU builds the windows
 // on the host, CUDA on the device).

@@ -252,8 +252,16 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     int unknown = 0;  // of the current frame's context (its share drives the iterations)
     for (int py = b.ey; py < b.ey + b.eh; ++py)
       for (int px = b.ex; px < b.ex + b.ew; ++px) unknown += is_unknown(frames.trimap[frames.current](px, py));
-    std::fprintf(stderr, "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d, unknown %.3f\n", bi,
-                 b.rw, b.rh, b.ew, b.eh, b.win_count, block_iter[bi], unknown / double(b.ew * b.eh));
+    // Active variables: those some window touches (the others keep x0 = beta with a zero residual).
+    std::vector<char> touched(std::size_t(frames.count) * b.ew * b.eh, 0);
+    for (int w = b.win_offset; w < b.win_offset + b.win_count; ++w)
+      for (int i = 0; i < kWin; ++i)
+        if (idx[std::size_t(w) * kWin + i] >= 0) touched[idx[std::size_t(w) * kWin + i] - b.var_offset] = 1;
+    const long active = std::count(touched.begin(), touched.end(), char(1));
+    std::fprintf(stderr,
+                 "matting block %d: rect %dx%d, context %dx%d, windows %d, iterations %d, unknown %.3f, active %.3f\n", bi,
+                 b.rw, b.rh, b.ew, b.eh, b.win_count, block_iter[bi], unknown / double(b.ew * b.eh),
+                 active / double(touched.size()));
   }
 }
 

@@ -1,0 +1,35 @@
+// The method spec parser shared by `tele3d eval matte --methods`, tele3d_soak --method and the
+// benchmarks' T3D_BENCH_TEMPORAL: keys set their fields, anything else is a usage error.
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "matting/temporal_matting.h"
+
+using namespace t3d;
+
+TEST(TemporalOptions, PlainNameGivesTheDefaults) {
+  const TemporalMattingOptions d, o = parse_temporal_options("temporal");
+  EXPECT_EQ(o.band_union, d.band_union);
+  EXPECT_EQ(o.max_margin, d.max_margin);
+  EXPECT_DOUBLE_EQ(o.previous_alpha_weight, d.previous_alpha_weight);
+}
+
+TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
+  const TemporalMattingOptions d;
+  const TemporalMattingOptions o =
+      parse_temporal_options("temporal:band_union=0:max_margin=6:tol=1e-5:previous_alpha_weight=0.5");
+  EXPECT_EQ(o.band_union, 0);
+  EXPECT_EQ(o.max_margin, 6);
+  EXPECT_DOUBLE_EQ(o.tol, 1e-5);
+  EXPECT_DOUBLE_EQ(o.previous_alpha_weight, 0.5);
+  EXPECT_EQ(o.margin, d.margin);
+  EXPECT_EQ(o.max_iter, d.max_iter);
+  EXPECT_EQ(o.neighbours, d.neighbours);
+}
+
+TEST(TemporalOptions, BadSpecsAreUsageErrors) {
+  for (const char* spec : {"closed-form", "temporalx", "temporal:band_union", "temporal:band_union=zero",
+                           "temporal:tol=1e-5x", "temporal:no_such_key=1", "temporal:neighbours=9",
+                           "temporal:margin=8:max_margin=6"})
+    EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
+}
