@@ -119,9 +119,21 @@ const Clip& actor_clip() {
 // unlike matting/temporal_640x480's ellipse), one frame per iteration in replay order, so the
 // warm start and the pull towards the previous alpha see a true previous frame, as online.
 // `launch`: the CUDA CG's launch shape.
+// The replay goes back and forth over the clip's interior frames, so the mean over a case's
+// iterations depends on how many it ran; the launch sweep runs two whole passes per shape so
+// that every shape times the same frames (with min_time, a faster shape ran more of the
+// person's later, costlier frames: 5.03 against 3.84 ms for two shapes whose CG took the same
+// time per frame, H200, 71ca462). For the main case use --benchmark_min_time >= 2 (several passes).
+constexpr int kActorClipFrames = 60;  // actor-1's frames with the person (120 - 60 background)
+constexpr int kReplayPass = 2 * (kActorClipFrames - 2 - 1);
+
 void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}) {
   const Clip& h = actor_clip();
   const int n = int(h.color.size());
+  if (n != kActorClipFrames) {
+    state.SkipWithError("the actor-1 clip changed length: update kActorClipFrames");
+    return;
+  }
   std::vector<Image<Rgb8>> c;
   std::vector<Image<std::uint8_t>> t;
   for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
@@ -177,6 +189,7 @@ T3D_BENCH_REGISTER(pipeline)() {
     benchmark::RegisterBenchmark("matting/temporal_actor1_cg_launch/cuda",
                                  [](benchmark::State& s) { temporal_actor(s, Device::CUDA, bench::cg_launch(s)); })
         ->Apply(bench::cg_launch_sweep)
+        ->Iterations(2 * kReplayPass)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   return true;

@@ -35,6 +35,9 @@ std::optional<double> cuda_median_ms(const nlohmann::json& b) {
   if (!b.is_object() || b.value("name", "").find("/cuda") == std::string::npos) return std::nullopt;
   const std::string agg = b.value("aggregate_name", "");
   if (!agg.empty() && agg != "median") return std::nullopt;
+  // A case run with non-default temporal matting options (T3D_BENCH_TEMPORAL, labelled with its
+  // spec) is a variant study, not the method's figure.
+  if (b.value("label", "").rfind("temporal:", 0) == 0) return std::nullopt;
   if (!b.contains("real_time") || !b["real_time"].is_number()) return std::numeric_limits<double>::quiet_NaN();
   const std::string unit = b.value("time_unit", "ns");
   return b["real_time"].get<double>() * (unit == "ms" ? 1.0 : unit == "us" ? 1e-3 : unit == "s" ? 1e3 : 1e-6);

@@ -33,12 +33,13 @@
 // known and unknown from frame to frame, and a known label is a hard (lambda) constraint, so on
 // its own trimap every method switches such a pixel between the label and a solved alpha (the
 // trimap oracle's dtSSD, a floor for any method on those trimaps, is 0.71x closed-form's on
-// composite-gt01). Default (kBandUnionCurrent): a pixel of the current frame is unknown when it is
-// unknown in the previous or next frame too (partition, windows and constraints use this union;
-// it is solved wherever the band passes near it, and the temporal links and the previous-alpha
-// pull smooth it); the neighbours keep their own trimaps. kBandUnionAll widens the neighbours'
-// bands the same way; kBandUnionOff keeps each frame's own trimap (the literal reading, for the
-// ablation). Measured over actor-1..7 and the composites: src/matting/README.md.
+// composite-gt01). Default (kBandUnionOff, the literal reading): each frame keeps its own trimap.
+// kBandUnionCurrent makes a pixel of the current frame unknown when it is unknown in the previous
+// or next frame too (partition, windows and constraints use this union; it is solved wherever
+// the band passes near it); kBandUnionAll widens the neighbours' bands the same way. Measured
+// over actor-1..7 and the composites (src/matting/README.md): the union lowers dtSSD only from
+// 0.898x to 0.870x closed-form's (neither reaches 0.7x) at 2-3x the work per frame, which keeps
+// actor-1 frames far from 300 frames/s on the GPU, so the default is the literal reading.
 // Beyond the thesis (previous_alpha_weight, default 3, 0 = the thesis' method): the colour-line
 // windows explain colour noise as alpha change in every frame (noise along F - B is a valid
 // blend), so the KNN links alone do not average the noise over time (measured: dtSSD equal to
@@ -62,8 +63,8 @@ namespace t3d {
 
 // How the unknowns of the neighbouring frames enter the current frame's trimap (band_union).
 enum BandUnion : int {
-  kBandUnionOff = 0,      // each frame of the sub-volume keeps its own trimap (thesis-literal)
-  kBandUnionCurrent = 1,  // current frame: unknown where any of the 3 frames is unknown (default)
+  kBandUnionOff = 0,      // each frame of the sub-volume keeps its own trimap (thesis-literal, default)
+  kBandUnionCurrent = 1,  // current frame: unknown where any of the 3 frames is unknown
   kBandUnionAll = 2,      // all 3 frames: unknown where any of the 3 frames is unknown
 };
 
@@ -81,10 +82,14 @@ struct TemporalMattingOptions {
   double previous_alpha_weight = 3.0;  // pull of each unknown towards the previous frame's solved
                                        // alpha along its KNN links (beyond the thesis) [0, 1e6]
   bool warm_start = true;      // CG starts from the previous frame's alpha
-  int band_union = kBandUnionCurrent;  // unknown band of the frames in the system (see above)
+  int band_union = kBandUnionOff;  // unknown band of the frames in the system (see above)
   PartitionOptions partition;  // 32x24 at 640x480, split above 100 unknowns
   int margin = 6;              // px of context around each block [0, 32]
-  int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
+  // Grown up to this until known FG and BG are inside [margin, 64]. 8 (was 16 until session 9):
+  // over actor-1..7 and the composites MAD / MSE / dtSSD ratios to closed-form 0.971 / 0.951 /
+  // 0.898 against 0.959 / 0.934 / 0.884 with 16, at 0.67x the GPU time per actor-1 frame
+  // (H200: 3.01 against 4.48 ms; src/matting/README.md).
+  int max_margin = 8;
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
 };

@@ -102,7 +102,7 @@ TEST_P(Temporal, LowerFlickerThanPerFrameClosedForm) {
 // A static soft edge (6 px ramp) whose trimap band flickers between 2 and 4 px half-width from
 // frame to frame, as the trimaps of stages 1-3 do: with band 2 the ramp's ends are labelled
 // known (wrongly) and switch to solved alpha in the next frame, flicker every method on these
-// trimaps shares. The band union (default) lets the flickering pixels be solved in every frame:
+// trimaps shares. The band union (band_union 1) lets the flickering pixels be solved in every frame:
 // lower full-image dtSSD than both the own-trimap variant (band_union 0) and closed-form, at no
 // higher full-image MAD against the ground truth.
 TEST_P(Temporal, BandUnionSmoothsTrimapFlicker) {
@@ -115,9 +115,10 @@ TEST_P(Temporal, BandUnionSmoothsTrimapFlicker) {
     c.push_back(on_device(s.color));
     t.push_back(on_device(s.trimap));
   }
-  TemporalMattingOptions own;
+  TemporalMattingOptions own, uni;
   own.band_union = kBandUnionOff;
-  TemporalMatting tm, tm_own(own);
+  uni.band_union = kBandUnionCurrent;
+  TemporalMatting tm(uni), tm_own(own);
   ClosedFormOptions cf;
   cf.solver = ClosedFormSolver::Blocks;
   std::vector<Image<float>> au, ao, ac;

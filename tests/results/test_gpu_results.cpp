@@ -62,7 +62,7 @@ TEST(GpuResults, SummedEntriesComeFromOneRun) {
 }
 
 // One reading of a benchmark entry for every reader: CUDA cases only, the median of repetitions,
-// times converted from the entry's unit.
+// times converted from the entry's unit, default options only.
 TEST(GpuResults, CudaMedianInMillisecondsOfEachUnit) {
   using nlohmann::json;
   using t3d::eval::cuda_median_ms;
@@ -74,4 +74,7 @@ TEST(GpuResults, CudaMedianInMillisecondsOfEachUnit) {
   EXPECT_FALSE(cuda_median_ms(json::parse(R"({"name":"x/cuda_mean","aggregate_name":"mean","real_time":1})")));
   EXPECT_FALSE(cuda_median_ms(json::parse(R"({"name":"x/cpu","real_time":1,"time_unit":"ms"})")));
   EXPECT_TRUE(std::isnan(*cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":null})"))));
+  // Variant studies (labelled with their temporal matting spec) are not the method's figures.
+  EXPECT_FALSE(cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":1,"label":"temporal:band_union=0"})")));
+  EXPECT_DOUBLE_EQ(*cuda_median_ms(json::parse(R"({"name":"x/cuda","real_time":1e6,"label":"temporal"})")), 1.0);
 }
