@@ -43,7 +43,8 @@ void closed_form_blocks(benchmark::State& state, Device d) {
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
 }
 
-// Temporal matting per frame; `launch`: the CUDA CG's launch shape (the sweep sets it).
+// Temporal matting per frame, alpha downloaded to the host (Table 4.1 counts the transfers);
+// `launch`: the CUDA CG's launch shape (the sweep sets it).
 void temporal(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}) {
   const Scene h = make_scene();
   Image<Rgb8> c[3];
@@ -54,7 +55,8 @@ void temporal(benchmark::State& state, Device d, const CudaCgLaunch& launch = {}
   }
   TemporalMatting tm;
   tm.set_cuda_launch(launch);
-  for (auto _ : state) benchmark::DoNotOptimize(tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, d));
+  Image<float> host(c[1].width(), c[1].height(), Device::CPU);  // the alpha download is counted
+  for (auto _ : state) host.copy_from(tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, d));
   // Size of the work, to read the time against (the slowest block's CG sets the GPU time).
   state.counters["blocks"] = double(tm.last_plan().blocks.size());
   state.counters["windows"] = double(tm.last_plan().windows.size());

@@ -115,9 +115,10 @@ const Clip& actor_clip() {
   return c;
 }
 
-// Temporal matting of actor-1 frames (device-resident inputs; the real band of stages 1-3,
-// unlike matting/temporal_640x480's ellipse), one frame per iteration in replay order, so the
-// warm start and the pull towards the previous alpha see a true previous frame, as online.
+// Temporal matting of actor-1 frames (device-resident inputs, alpha downloaded to the host; the
+// real band of stages 1-3, unlike matting/temporal_640x480's ellipse), one frame per iteration
+// in replay order, so the warm start and the pull towards the previous alpha see a true previous
+// frame, as online.
 // `launch`: the CUDA CG's launch shape.
 // The replay goes back and forth over the clip's interior frames, so the mean over a case's
 // iterations depends on how many it ran; the launch sweep runs two whole passes per shape so
@@ -140,11 +141,12 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   TemporalMatting tm(bench_options());
   tm.set_cuda_launch(launch);
   label_options(state);
+  Image<float> host(c[0].width(), c[0].height(), Device::CPU);  // the alpha download is counted
   double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0, slowest_us = 0, slowest_vars = 0, slowest_iter = 0;
   int step = 0;
   for (auto _ : state) {
     const int k = 1 + replay_source(step++, n - 2);  // interior frames: both neighbours exist
-    benchmark::DoNotOptimize(tm.process({&c[k - 1], &t[k - 1]}, {&c[k], &t[k]}, {&c[k + 1], &t[k + 1]}, d));
+    host.copy_from(tm.process({&c[k - 1], &t[k - 1]}, {&c[k], &t[k]}, {&c[k + 1], &t[k + 1]}, d));
     windows_ms += tm.stats().windows_ms, cg_ms += tm.stats().cg_ms, plan_ms += tm.last_plan_ms();
     iter += tm.stats().max_iterations;
     slowest_us += tm.stats().slowest_block_us, slowest_vars += tm.stats().slowest_block_vars;
