@@ -71,14 +71,14 @@ void online_actor(benchmark::State& state, Device d) {
   int index = 0;
   for (; index < learn; ++index) online.push(video[index]);  // learn the background
   const int loop = info.frames - learn;  // frames with the person, replayed back and forth
+  // Host copies of those frames made before the timing (a camera hands over a new buffer; the
+  // host-side clone of 1.5 MB per frame is not the pipeline's work); only the index changes.
+  std::vector<Frame> person;
+  for (int i = learn; i < info.frames; ++i) person.push_back(video[i].clone());
   double matting_ms = 0, windows_ms = 0, cg_ms = 0, vars = 0;
   int matted = 0;
   for (auto _ : state) {
-    Frame f;
-    const Frame& src = video[learn + replay_source(index - learn, loop)];
-    f.color = src.color.clone();
-    f.depth = src.depth.clone();
-    f.depth_scale = src.depth_scale;
+    Frame& f = person[replay_source(index - learn, loop)];
     f.index = index++;
     for (const matting::OnlineAlpha& a : online.push(f)) {
       matting_ms += a.matting_ms, windows_ms += a.solve.windows_ms, cg_ms += a.solve.cg_ms;
