@@ -166,16 +166,21 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   }
 }
 
-// The host part of a CUDA temporal matting frame on actor-1 trimaps (band union of the three
-// frames, made here on the CPU, outside the timing): partition and block plan without windows.
+// The host part of a CUDA temporal matting frame on actor-1 trimaps (the band union of the
+// options, if any, made here on the CPU, outside the timing): partition and block plan without
+// windows.
 void temporal_plan_actor(benchmark::State& state) {
   const Clip& h = actor_clip();
   const int k = int(h.trimap.size()) / 2;
-  const ImageView<const std::uint8_t> others[2] = {h.trimap[k - 1].cview(), h.trimap[k + 1].cview()};
-  Image<std::uint8_t> cur(h.trimap[k].width(), h.trimap[k].height(), Device::CPU);
-  band_union(h.trimap[k].cview(), others, 2, cur.view(), Device::CPU);
-  const ImageView<const std::uint8_t> tv[3] = {cur.cview(), cur.cview(), cur.cview()};
   const TemporalMattingOptions& o = bench_options();
+  label_options(state);
+  const ImageView<const std::uint8_t> others[2] = {h.trimap[k - 1].cview(), h.trimap[k + 1].cview()};
+  Image<std::uint8_t> uni(h.trimap[k].width(), h.trimap[k].height(), Device::CPU);
+  band_union(h.trimap[k].cview(), others, 2, uni.view(), Device::CPU);
+  const bool cur_union = o.band_union != kBandUnionOff, all_union = o.band_union == kBandUnionAll;
+  const ImageView<const std::uint8_t> tv[3] = {all_union ? uni.cview() : others[0],
+                                               cur_union ? uni.cview() : h.trimap[k].cview(),
+                                               all_union ? uni.cview() : others[1]};
   const PlanOptions po = plan_options(o, Device::CUDA);
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
