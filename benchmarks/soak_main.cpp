@@ -31,6 +31,7 @@ struct Args {
   double warmup = 0.1;
   bool time_stages = false;
   CudaCgLaunch launch;  // the CUDA CG's launch shape (defaults: the library's)
+  TemporalMattingOptions matting;  // from `method`, parsed before the video is made
 };
 
 // Sums over the matted frames (after background learning) of the matting call's parts.
@@ -94,7 +95,7 @@ int run(const Args& a) {
   matting::ForegroundOptions fo;
   fo.device = device;
   fo.time_stages = a.time_stages;
-  matting::OnlineMatting online(info, fo, parse_temporal_options(a.method));
+  matting::OnlineMatting online(info, fo, a.matting);
   online.set_cuda_launch(a.launch);
   const int every = a.every > 0 ? a.every : 2 * (info.frames - 1);
   SoakRecorder rec(every);
@@ -171,7 +172,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {  // and so is a bad method spec
-    parse_temporal_options(a.method);
+    a.matting = parse_temporal_options(a.method);
   } catch (const UsageError& e) {
     std::cerr << "tele3d_soak: " << e.what() << '\n';
     return 2;

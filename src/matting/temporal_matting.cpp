@@ -1,6 +1,7 @@
 #include "matting/temporal_matting.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -54,18 +55,24 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     } catch (const std::exception&) {
       throw UsageError("matting method '" + spec + "': '" + v + "' is not a number");
     }
+    // Integer options take whole numbers only (8.5 is an error, not 8).
+    auto whole = [&]() {
+      if (!(val == std::floor(val) && std::abs(val) < 1e9))
+        throw UsageError("matting method '" + spec + "': " + k + " must be a whole number, got '" + v + "'");
+      return int(val);
+    };
     if (k == "previous_alpha_weight") o.previous_alpha_weight = val;
     else if (k == "tol") o.tol = val;
-    else if (k == "max_iter") o.max_iter = int(val);
-    else if (k == "margin") o.margin = int(val);
-    else if (k == "max_margin") o.max_margin = int(val);
-    else if (k == "search_radius") o.search_radius = int(val);
-    else if (k == "neighbours") o.neighbours = int(val);
+    else if (k == "max_iter") o.max_iter = whole();
+    else if (k == "margin") o.margin = whole();
+    else if (k == "max_margin") o.max_margin = whole();
+    else if (k == "search_radius") o.search_radius = whole();
+    else if (k == "neighbours") o.neighbours = whole();
     else if (k == "knn_epsilon") o.knn_epsilon = val;
     else if (k == "knn_weight") o.knn_weight = val;
     else if (k == "warm_start") o.warm_start = val != 0;
     else if (k == "feature_blur") o.feature_blur = val != 0;
-    else if (k == "band_union") o.band_union = int(val);
+    else if (k == "band_union") o.band_union = whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "

@@ -30,6 +30,6 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
 TEST(TemporalOptions, BadSpecsAreUsageErrors) {
   for (const char* spec : {"closed-form", "temporalx", "temporal:band_union", "temporal:band_union=zero",
                            "temporal:tol=1e-5x", "temporal:no_such_key=1", "temporal:neighbours=9",
-                           "temporal:margin=8:max_margin=6"})
+                           "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
