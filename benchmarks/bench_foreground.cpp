@@ -62,20 +62,20 @@ void stage(benchmark::State& state, Device d, int which) {
   const matting::ShadowGeometry g{580.f, 0.075f, 1000.f};
   const DepthToDisparity disp{580.f * 0.075f * 8.f * 1000.f};
   Image<std::uint16_t> filled;
-  Image<std::uint8_t> cls, mc, md, mask, trimap;
+  Image<std::uint8_t> cls, mc, md, ahead, mask, trimap;
   // The depth-gated colour shadow test reads the NMD classes: all valid while learning.
   const Image<std::uint8_t> all_valid = Image<std::uint8_t>(kW, kH, std::uint8_t(0)).to(d);
   for (int t = 0; t < 30; ++t) {  // learn a background first
     const Frame f = to(scene(t, false), d);
-    bg.process(f.color, f.depth, disp, mc, md, &all_valid);
+    bg.process(f.color, f.depth, disp, mc, md, &all_valid, &ahead);
   }
   pre.process(&a, b, &c, g, filled, cls);
-  bg.process(b.color, filled, disp, mc, md, &cls);
+  bg.process(b.color, filled, disp, mc, md, &cls, &ahead);
   synchronize(d);
   for (auto _ : state) {
     if (which == 0) pre.process(&a, b, &c, g, filled, cls);
-    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls);
-    if (which == 2) tri.process(mc, md, mask, trimap);
+    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead);
+    if (which == 2) tri.process(mc, md, mask, trimap, &ahead);
     synchronize(d);
   }
 }

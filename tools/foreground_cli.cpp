@@ -19,6 +19,14 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
          "adaptive fusion: depth-mask boundary kernel, symmetric ([-1,-1,6,-1,-1] == 4, the issue's) "
          "or thesis ([1,1,6,-1,-1] in {4, 8})")
       ->check(CLI::IsMember({"symmetric", "thesis"}));
+  app.add_option("--depth-interior-radius", fo.trimap.depth_interior_radius,
+                 "adaptive fusion near a depth edge: colour OR the depth mask eroded this many 3x3-cross "
+                 "steps (0: the thesis' colour mask alone)");
+  app.add_flag("--color-rescue,!--no-color-rescue", fo.trimap.color_rescue,
+               "adaptive fusion away from a depth edge: depth OR colour where the depth lies in front of "
+               "the background's (--no-color-rescue: the thesis' depth mask alone)");
+  app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
+                 "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
   app.add_option("--dilate-iterations", fo.trimap.dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
   auto& cs = fo.background.color_shadow;
@@ -32,7 +40,7 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
 }
 
 void validate_stage_options(const matting::ForegroundOptions& fo) {
-  fo.background.color_shadow.validate();
+  fo.background.validate();
   fo.preprocess.validate();
   fo.trimap.validate();
 }
@@ -43,6 +51,9 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"vertical_vote", fo.preprocess.vertical_vote},
           {"split_margin_px", fo.preprocess.split_margin_px},
           {"boundary_kernel", fo.trimap.boundary_kernel == BoundaryKernel::Thesis ? "thesis" : "symmetric"},
+          {"depth_interior_radius", fo.trimap.depth_interior_radius},
+          {"color_rescue", fo.trimap.color_rescue},
+          {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},
           {"color_shadow", cs.enabled},

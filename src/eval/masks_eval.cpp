@@ -52,7 +52,7 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
     trimaps[options.fusions.front()].add(r.trimap, gt->alpha);
     for (std::size_t i = 0; i < extra.size(); ++i) {
       Image<std::uint8_t> m, t;
-      extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t);
+      extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t, &dev_result.mask_ahead);
       fused[options.fusions[i + 1]].add(m.to(Device::CPU), gt->alpha);
       trimaps[options.fusions[i + 1]].add(t.to(Device::CPU), gt->alpha);
     }

@@ -33,6 +33,7 @@ void BackgroundModelOptions::validate() const {
   depth.validate("depth");
   if (history < 1) throw UsageError("background model: history must be >= 1");
   if (learn_frames < 1) throw UsageError("background model: learn_frames must be >= 1");
+  if (!(depth_ahead_steps > 0.f)) throw UsageError("background model: depth_ahead_steps must be > 0");
 }
 
 BackgroundModel::BackgroundModel(BackgroundModelOptions options) : opt_(options) {
@@ -91,7 +92,8 @@ void BackgroundModel::process_color(const Image<Rgb8>& color, Image<std::uint8_t
 
 void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                               DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
-                              Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class) {
+                              Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class,
+                              Image<std::uint8_t>* mask_ahead) {
   if (color.width() != depth.width() || color.height() != depth.height() ||
       color.device() != depth.device())
     throw std::invalid_argument("BackgroundModel: colour and depth differ in size or device");
@@ -99,6 +101,8 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
   const bool gate = cs.enabled && cs.depth_gate;
   if (gate && (!nmd_class || nmd_class->device() != color.device()))
     throw std::invalid_argument("BackgroundModel: the depth-gated colour shadow test needs nmd_class");
+  if (mask_ahead && (!nmd_class || nmd_class->device() != color.device()))
+    throw std::invalid_argument("BackgroundModel: the depth-ahead mask needs nmd_class");
   bind(color.width(), color.height(), color.device());
   const Device d = color.device();
   ensure_model(color_model_, color.width(), color.height(), opt_.color.nmixtures, d);
@@ -117,6 +121,11 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
     color_shadow_suppress(color.view(), color_model_.cview(), mask_color.view(),
                           gate ? mask_depth.cview() : ImageView<const std::uint8_t>{},
                           gate ? nmd_class->cview() : ImageView<const std::uint8_t>{}, sp, d);
+  }
+  if (mask_ahead) {
+    mask_ahead->resize(depth.width(), depth.height(), d);
+    depth_ahead_mask(depth.view(), depth_model_.cview(), nmd_class->cview(), mask_ahead->view(),
+                     DepthAheadParams{opt_.depth.nmixtures, opt_.depth_ahead_steps}, to_disp, d);
   }
   ++frames_;
 }

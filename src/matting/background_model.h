@@ -52,6 +52,11 @@ struct BackgroundModelOptions {
   bool update_online = true;  // false: the model is frozen after learn_frames frames
   ColorShadowOptions color_shadow;
   int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
+  // (0, inf) ours: the depth-ahead mask (DepthAheadParams) marks measured depth at least this
+  // many disparity steps in front of the background's; used by the adaptive fusion's colour
+  // rescue (TrimapOptions::color_rescue). 2 steps: 1 is the sensor's own quantization noise
+  // (measured, README.md).
+  float depth_ahead_steps = 2.f;
   void validate() const;
 };
 
@@ -62,10 +67,12 @@ class BackgroundModel : public FrameStage {
 
   // One frame (colour and hole-filled depth, on `device`): updates both mixtures and writes the
   // masks (resized on `device`). to_disp converts raw depth to disparity units. nmd_class (the
-  // preprocessing's classes of `depth`) is needed by the depth-gated colour shadow test only.
+  // preprocessing's classes of `depth`) is needed by the depth-gated colour shadow test and by
+  // mask_ahead, which (when given) receives the depth-ahead mask (depth_ahead_steps).
   void process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
-               Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class = nullptr);
+               Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class = nullptr,
+               Image<std::uint8_t>* mask_ahead = nullptr);
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

@@ -53,6 +53,7 @@ ForegroundResult ForegroundResult::to(Device d) const {
   r.background_frame = background_frame;
   r.mask_color = mask_color.to(d);
   r.mask_depth = mask_depth.to(d);
+  r.mask_ahead = mask_ahead.to(d);
   r.mask = mask.to(d);
   r.trimap = trimap.to(d);
   r.depth_filled = depth_filled.to(d);
@@ -95,11 +96,11 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   {
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
-                        &r.nmd_class);
+                        &r.nmd_class, &r.mask_ahead);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
-    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap);
+    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, &r.mask_ahead);
   }
   if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;

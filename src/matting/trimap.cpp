@@ -25,6 +25,8 @@ void TrimapOptions::validate() const {
   if (boundary_dot < -4 || boundary_dot > 6) throw UsageError("trimap: boundary_dot must be in -4..6");
   if (window_radius < 0 || window_radius > 8) throw UsageError("trimap: window_radius must be in 0..8");
   if (boundary_distance < 1) throw UsageError("trimap: boundary_distance must be >= 1");
+  if (depth_interior_radius < 0 || depth_interior_radius > 8)
+    throw UsageError("trimap: depth_interior_radius must be in 0..8");
   if (diamond_radius < 1 || diamond_radius > 8) throw UsageError("trimap: diamond_radius must be in 1..8");
   if (erode_iterations < 0 || erode_iterations > 16 || dilate_iterations < 0 || dilate_iterations > 16)
     throw UsageError("trimap: iterations must be in 0..16");
@@ -33,7 +35,7 @@ void TrimapOptions::validate() const {
 TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
 
 void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out,
-                            int iterations, bool dilate) {
+                            int iterations, bool dilate, int radius) {
   const Device d = in.device();
   out.resize(in.width(), in.height(), d);
   if (iterations == 0) {
@@ -45,31 +47,40 @@ void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& 
   const Image<std::uint8_t>* src = &in;
   for (int i = 0; i < iterations; ++i) {
     Image<std::uint8_t>& dst = ((iterations - i) % 2 == 1) ? out : scratch_;
-    morph_diamond(src->view(), dst.view(), opt_.diamond_radius, dilate, d);
+    morph_diamond(src->view(), dst.view(), radius, dilate, d);
     src = &dst;
   }
 }
 
 void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
                               const Image<std::uint8_t>& mask_depth, Image<std::uint8_t>& mask,
-                              Image<std::uint8_t>& trimap) {
+                              Image<std::uint8_t>& trimap, const Image<std::uint8_t>* depth_ahead) {
   const Device d = mask_color.device();
   if (mask_depth.device() != d || mask_depth.width() != mask_color.width() ||
       mask_depth.height() != mask_color.height())
     throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
+  if (depth_ahead && (depth_ahead->device() != d || depth_ahead->width() != mask_color.width() ||
+                      depth_ahead->height() != mask_color.height()))
+    throw std::invalid_argument("TrimapGenerator: the depth-ahead mask differs from the masks");
   const int w = mask_color.width(), h = mask_color.height();
   boundary_.resize(w, h, d);
   mask.resize(w, h, d);
   trimap.resize(w, h, d);
+  const bool adaptive = opt_.fusion == Fusion::Adaptive;
+  const bool interior = adaptive && opt_.depth_interior_radius > 0;
+  const bool rescue = adaptive && opt_.color_rescue && depth_ahead != nullptr;
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
-                 opt_.boundary_distance * opt_.boundary_distance};
-  if (opt_.fusion == Fusion::Adaptive)
+                 opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0};
+  if (adaptive)
     mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
     boundary_.set_zero();
-  fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(), mask.view(), p, d);
-  morph(mask, eroded_, opt_.erode_iterations, false);
-  morph(mask, dilated_, opt_.dilate_iterations, true);
+  if (interior) morph(mask_depth, interior_, opt_.depth_interior_radius, false, 1);  // 3x3 cross
+  fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(),
+             interior ? interior_.cview() : ImageView<const std::uint8_t>{},
+             rescue ? depth_ahead->cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
+  morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
+  morph(mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
   trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
 }
 

@@ -22,6 +22,13 @@ struct TrimapOptions {
   int window_radius = 3;             // [0, 8] nearest depth boundary searched in (2r+1)^2 (7x7)
   int boundary_distance = 5;         // [1, inf) colour mask when a boundary is closer than this
   int diamond_radius = 2;            // [1, 8] structuring element |dx|+|dy| <= r (5x5 diamond)
+  // Ours, adaptive fusion only (mask_impl.h FuseMasks; measured in README.md); 0 / false = the
+  // thesis' rule. Near a depth boundary the colour mask OR the depth mask eroded this many
+  // steps of the 3x3 cross (the pixels at least r px inside it):
+  int depth_interior_radius = 1;     // [0, 8]
+  // Away from it, the depth mask OR colour foreground whose depth lies in front of the
+  // background's (BackgroundModel's depth-ahead mask):
+  bool color_rescue = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   void validate() const;             // throws UsageError
@@ -32,16 +39,21 @@ class TrimapGenerator {
   explicit TrimapGenerator(TrimapOptions options = {});
   const TrimapOptions& options() const { return opt_; }
   // Masks on one device; writes the fused mask and the trimap (resized on that device).
+  // depth_ahead: BackgroundModel's depth-ahead mask for the colour rescue; without it no pixel
+  // counts as ahead (the rescue adds nothing).
   void process(const Image<std::uint8_t>& mask_color, const Image<std::uint8_t>& mask_depth,
-               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap);
+               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap,
+               const Image<std::uint8_t>* depth_ahead = nullptr);
   // The depth-mask boundary map of the last call (adaptive fusion only).
   const Image<std::uint8_t>& boundary() const { return boundary_; }
 
  private:
-  // in -> out by `iterations` steps of one morphology (ping-pong through scratch_).
-  void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate);
+  // in -> out by `iterations` steps of one morphology with the diamond of `radius` (ping-pong
+  // through scratch_).
+  void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
+             int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, eroded_, dilated_, scratch_;
+  Image<std::uint8_t> boundary_, interior_, eroded_, dilated_, scratch_;
 };
 
 }  // namespace t3d::matting

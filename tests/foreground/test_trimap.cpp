@@ -115,6 +115,7 @@ TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
   for (int y = 18; y < 22; ++y)  // a colour hole deep inside (camouflage)
     for (int x = 20; x < 24; ++x) c(x, y) = 0;
   TrimapOptions o;
+  o.depth_interior_radius = 0;  // the thesis' rule (the colour rescue needs an ahead mask)
   TrimapGenerator gen(o);
   Image<std::uint8_t> mask, trimap;
   gen.process(on_device(c), on_device(d), mask, trimap);
@@ -143,6 +144,67 @@ TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
       ASSERT_EQ(h2.data()[i] != 0, f == Fusion::Intersection ? (a && b) : (a || b));
     }
   }
+}
+
+TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
+  // Depth: a rectangle; colour: the rectangle shifted by one pixel with a camouflage gap across
+  // its left edge (colour background over 6 columns), plus two colour blobs far from the depth
+  // edge on the background: a hand whose depth is ahead of the background and a cast shadow
+  // whose depth is not. Reference: the rule of FuseMasks' comment, with the interior (3x3-cross
+  // erosion, clamped borders) and the near zone computed by brute force here.
+  const int W = 60, H = 44;
+  const auto d = rect(W, H, 12, 10, 40, 34);
+  auto c = rect(W, H, 13, 10, 41, 34);
+  for (int y = 16; y < 24; ++y)
+    for (int x = 9; x < 15; ++x) c(x, y) = 0;  // camouflage at the depth edge
+  Image<std::uint8_t> ahead(W, H, std::uint8_t(0));
+  for (int y = 2; y < 7; ++y)
+    for (int x = 48; x < 54; ++x) c(x, y) = ahead(x, y) = 255;  // hand on the wall
+  for (int y = 38; y < 42; ++y)
+    for (int x = 2; x < 8; ++x) c(x, y) = 255;  // cast shadow: colour only
+  ahead(30, 20) = 255;                          // ahead inside the person: changes nothing
+  auto inside = [&](int x, int y) {
+    return d(std::clamp(x, 0, W - 1), std::clamp(y, 0, H - 1)) != 0;
+  };
+  auto near_edge = [&](int x, int y) {
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !d(xx, yy)) continue;
+        if ((xx == 12 || xx == 40 || yy == 10 || yy == 34) && dx * dx + dy * dy < 25) return true;
+      }
+    return false;
+  };
+  for (const auto& [radius, rescue] : {std::pair<int, bool>{1, true}, {1, false}, {0, true}}) {
+    TrimapOptions o;
+    o.depth_interior_radius = radius;
+    o.color_rescue = rescue;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    const auto da = on_device(ahead);
+    gen.process(on_device(c), on_device(d), mask, trimap, &da);
+    const auto hm = mask.to(Device::CPU);
+    int gap_kept = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool interior = radius > 0 && inside(x, y) && inside(x - 1, y) && inside(x + 1, y) &&
+                              inside(x, y - 1) && inside(x, y + 1);
+        const bool cc = c(x, y) != 0, dd = d(x, y) != 0, aa = ahead(x, y) != 0;
+        const bool want = near_edge(x, y) ? (cc || interior) : (dd || (rescue && cc && aa));
+        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " radius " << radius << " rescue " << rescue;
+        if (y >= 16 && y < 24 && x >= 13 && x < 15) gap_kept += hm(x, y) != 0;
+      }
+    // The properties the rule is for: the hand is kept only with the rescue, the shadow never,
+    // the camouflaged pixels 1-2 px inside the depth edge only with the interior.
+    EXPECT_EQ(hm(50, 4) != 0, rescue);
+    EXPECT_EQ(hm(4, 40), 0);
+    EXPECT_EQ(gap_kept, radius > 0 ? 16 : 0);
+  }
+  // Without an ahead mask the rescue adds nothing.
+  TrimapGenerator gen{TrimapOptions{}};
+  Image<std::uint8_t> mask, trimap;
+  gen.process(on_device(c), on_device(d), mask, trimap);
+  EXPECT_EQ(mask.to(Device::CPU)(50, 4), 0);
 }
 
 TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
@@ -182,18 +244,29 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     c.data()[i] = on(rng) ? 255 : 0;
     d.data()[i] = (i / 83) % 20 > 5 && (i % 83) % 30 > 4 ? 255 : (on(rng) ? 255 : 0);
   }
-  const std::pair<Fusion, BoundaryKernel> modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric},
-                                                      {Fusion::Union, BoundaryKernel::Symmetric},
-                                                      {Fusion::Adaptive, BoundaryKernel::Symmetric},
-                                                      {Fusion::Adaptive, BoundaryKernel::Thesis}};
-  for (const auto& [f, kernel] : modes) {
+  Image<std::uint8_t> ahead(83, 61, Device::CPU);
+  for (std::size_t i = 0; i < c.size(); ++i) ahead.data()[i] = on(rng) ? 255 : 0;
+  const auto dahead = on_device(ahead);
+  struct Mode {
+    Fusion f;
+    BoundaryKernel kernel;
+    int interior;
+  };
+  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1},
+                        {Fusion::Union, BoundaryKernel::Symmetric, 1},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0},
+                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1}};
+  for (const auto& [f, kernel, interior] : modes) {
     TrimapOptions o;
     o.fusion = f;
     o.boundary_kernel = kernel;
+    o.depth_interior_radius = interior;
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
-    ref.process(c, d, rm, rt);
-    dev.process(on_device(c), on_device(d), dm, dt);
+    ref.process(c, d, rm, rt, &ahead);
+    dev.process(on_device(c), on_device(d), dm, dt, &dahead);
     const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
     const auto hb = dev.boundary().to(Device::CPU);
     for (std::size_t i = 0; i < c.size(); ++i) {

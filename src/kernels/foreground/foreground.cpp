@@ -57,6 +57,18 @@ void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> mo
   T3D_DISPATCH(device, gmm_depth_update, depth, model, mask, p, to_disp);
 }
 
+void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gauss1> model,
+                      ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> ahead,
+                      const DepthAheadParams& p, DepthToDisparity to_disp, Device device) {
+  same_size(depth, ahead, "depth_ahead_mask");
+  same_size(depth, nmd_class, "depth_ahead_mask (nmd class)");
+  if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures || model.width != depth.width * p.nmixtures ||
+      model.height != depth.height)
+    throw std::invalid_argument("depth_ahead_mask: model size");
+  if (!(p.min_steps > 0.f)) throw std::invalid_argument("depth_ahead_mask: min_steps must be > 0");
+  T3D_DISPATCH(device, depth_ahead_mask, depth, model, nmd_class, ahead, p, to_disp);
+}
+
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
                        ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device) {
@@ -94,12 +106,15 @@ void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> b
 }
 
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
-                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
+                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
+                ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> out,
                 const FusionParams& p, Device device) {
   same_size(color, out, "fuse_masks");
   same_size(depth, out, "fuse_masks");
   same_size(boundary, out, "fuse_masks");
-  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, out, p);
+  if (p.mode == Fusion::Adaptive && p.depth_interior) same_size(depth_interior, out, "fuse_masks (depth interior)");
+  if (p.mode == Fusion::Adaptive && p.color_rescue) same_size(ahead, out, "fuse_masks (depth ahead)");
+  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, depth_interior, ahead, out, p);
 }
 
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,

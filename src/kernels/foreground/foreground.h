@@ -24,6 +24,12 @@ void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb
                            ImageView<std::uint8_t> mask, ImageView<const std::uint8_t> depth_mask,
                            ImageView<const std::uint8_t> nmd_class, const ColorShadowParams& p,
                            Device device);
+// Optional (not in the thesis): ahead = 255 where depth is measured (nmd class valid) and at
+// least p.min_steps disparity steps in front of the depth model's top Gaussian (DepthAheadParams).
+// model as for gmm_depth_update, after it.
+void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gauss1> model,
+                      ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> ahead,
+                      const DepthAheadParams& p, DepthToDisparity to_disp, Device device);
 
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
 // joint bilateral. prev/next (and their colour) may be empty views (first/last frame).
@@ -38,8 +44,10 @@ void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
 // Stage 3 / 4.4.2-4.4.3.
 void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
                    BoundaryKernel kernel, Device device);
+// depth_interior is read with p.depth_interior, ahead with p.color_rescue (else may be empty).
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
-                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
+                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
+                ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> out,
                 const FusionParams& p, Device device);
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
                    bool dilate, Device device);
@@ -54,6 +62,9 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   void color_shadow_suppress(ImageView<const Rgb8>, ImageView<const GaussRgb>,                \
                              ImageView<std::uint8_t>, ImageView<const std::uint8_t>,           \
                              ImageView<const std::uint8_t>, const ColorShadowParams&);         \
+  void depth_ahead_mask(ImageView<const std::uint16_t>, ImageView<const Gauss1>,               \
+                        ImageView<const std::uint8_t>, ImageView<std::uint8_t>,                \
+                        const DepthAheadParams&, DepthToDisparity);                            \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
                          ImageView<std::uint8_t>, const ShadowParams&);                        \
@@ -62,6 +73,7 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
                            const BilateralTables&);                                            \
   void mask_boundary(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, BoundaryKernel); \
   void fuse_masks(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
+                  ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&); \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \
   void trimap_from_morph(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,         \

@@ -59,6 +59,17 @@ struct ColorShadowParams {
   bool depth_gate;
 };
 
+// Depth "ahead" test (ours, for the adaptive fusion's colour rescue): measured depth at least
+// min_steps disparity steps (1/subpixel px; Kinect: 1/8 px) in front of the mean of the depth
+// mixture's top-ranked Gaussian, the background's most probable depth. A hand flat on the wall
+// is 2-5 cm in front of it (2-4 steps at 2 m), inside the mixture's match band (2.5 sigma with
+// the 2-step sigma floor), so the depth mask calls it background; a cast shadow on the wall is
+// not in front of it at all.
+struct DepthAheadParams {
+  int nmixtures;    // K of the depth model
+  float min_steps;  // > 0
+};
+
 // NMD classes written by the preprocessing kernels (nmd_class image).
 enum NmdClass : std::uint8_t { kClassValid = 0, kClassShadow = 1, kClassNoise = 2 };
 
@@ -98,6 +109,9 @@ struct FusionParams {
   int boundary_dot;     // depth-mask boundary where dot([-1,-1,6,-1,-1], m) == this (4)
   int window_radius;    // the nearest boundary is searched in (2r+1)^2 (3 -> 7x7)
   int distance_sq;      // colour mask when (distance to the nearest boundary)^2 < this (5^2)
+  // Ours (adaptive only; 0 = the thesis' rule, see mask_impl.h FuseMasks):
+  int depth_interior;   // 1: near a depth boundary, colour OR the eroded depth mask
+  int color_rescue;     // 1: away from it, depth OR (colour AND depth ahead of the background)
 };
 
 }  // namespace t3d

@@ -21,5 +21,12 @@ void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb
                        kernels::ColorShadowSuppress{color, model, mask, depth_mask, nmd_class, p});
 }
 
+void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gauss1> model,
+                      ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> ahead,
+                      const DepthAheadParams& p, DepthToDisparity to_disp) {
+  parallel_for_2d_cpu(depth.width, depth.height,
+                       kernels::DepthAheadMask{depth, model, nmd_class, ahead, p, to_disp});
+}
+
 }  // namespace cpu
 }  // namespace t3d

@@ -213,5 +213,27 @@ struct ColorShadowSuppress {
   }
 };
 
+// Depth ahead of the background (DepthAheadParams): 255 where the pixel's depth is measured
+// (nmd class valid) and its disparity exceeds the top-ranked Gaussian's mean by min_steps, else
+// 0. Runs after GmmDepthUpdate on the updated model. One division and one subtraction, as in
+// GmmDepthUpdate: exact CPU/CUDA parity. Loop range: every pixel; no neighbours.
+struct DepthAheadMask {
+  ImageView<const std::uint16_t> depth;
+  ImageView<const Gauss1> model;
+  ImageView<const std::uint8_t> nmd_class;
+  ImageView<std::uint8_t> ahead;
+  DepthAheadParams p;
+  DepthToDisparity to_disp;
+
+  T3D_HD void operator()(int x, int y) const {
+    const std::uint16_t raw = depth(x, y);
+    const Gauss1& g = model.row(y)[x * p.nmixtures];
+    bool a = false;
+    if (raw != 0 && nmd_class(x, y) == kClassValid && g.weight > 0.f)
+      a = to_disp(raw) - g.mean >= p.min_steps;
+    ahead(x, y) = a ? 255 : 0;
+  }
+};
+
 }  // namespace kernels
 }  // namespace t3d

@@ -10,9 +10,10 @@ void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> b
   parallel_for_2d_cpu(mask.width, mask.height, kernels::MaskBoundary{mask, boundary, dot, kernel});
 }
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
-                ImageView<const std::uint8_t> boundary, ImageView<std::uint8_t> out,
-                const FusionParams& p) {
-  parallel_for_2d_cpu(out.width, out.height, kernels::FuseMasks{color, depth, boundary, out, p});
+                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
+                ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> out, const FusionParams& p) {
+  parallel_for_2d_cpu(out.width, out.height,
+                       kernels::FuseMasks{color, depth, boundary, depth_interior, ahead, out, p});
 }
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
                    bool dilate) {

@@ -58,9 +58,20 @@ struct MaskBoundary {
 // Combined mask. Adaptive: the colour mask where a depth-boundary pixel lies within the distance
 // threshold inside the (2r+1)^2 window, else the depth mask (with the thesis' 7x7 window and
 // distance 5, any boundary pixel of the window qualifies: the farthest is sqrt(18) < 5 away).
-// Window pixels outside the image are skipped.
+// Window pixels outside the image are skipped. Two extensions of the adaptive rule (ours, each a
+// FusionParams flag; both off = the thesis' rule; measured in src/matting/README.md):
+//  - depth_interior: near a boundary, colour OR depth_interior (the depth mask eroded, by
+//    TrimapGenerator, with the 3x3 cross). The depth edge is unreliable by 1-2 px (lateral noise,
+//    colour/depth misregistration), which is why the thesis takes colour there; a pixel deeper
+//    inside the depth mask is foreground even where the clothing matches the wall's colour.
+//  - color_rescue: away from a boundary, depth OR (colour AND ahead), ahead = measured depth in
+//    front of the background model's (DepthAheadMask): a hand on the wall, whose depth the depth
+//    mask cannot separate from the wall's, is kept by its colour, while colour-only foreground
+//    with the background's own depth (cast shadows, lighting) stays background.
 struct FuseMasks {
   ImageView<const std::uint8_t> color, depth, boundary;
+  ImageView<const std::uint8_t> depth_interior;  // read with p.depth_interior
+  ImageView<const std::uint8_t> ahead;           // read with p.color_rescue
   ImageView<std::uint8_t> out;
   FusionParams p;
 
@@ -86,7 +97,10 @@ struct FuseMasks {
           }
         }
       }
-      v = near ? c : d;
+      if (near)
+        v = c || (p.depth_interior && depth_interior(x, y) != 0);
+      else
+        v = d || (p.color_rescue && c && ahead(x, y) != 0);
     }
     out(x, y) = v ? 255 : 0;
   }
