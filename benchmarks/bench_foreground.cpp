@@ -75,7 +75,7 @@ void stage(benchmark::State& state, Device d, int which) {
   for (auto _ : state) {
     if (which == 0) pre.process(&a, b, &c, g, filled, cls);
     if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead);
-    if (which == 2) tri.process(mc, md, mask, trimap, &ahead);
+    if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls});
     synchronize(d);
   }
 }

@@ -52,7 +52,8 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
     trimaps[options.fusions.front()].add(r.trimap, gt->alpha);
     for (std::size_t i = 0; i < extra.size(); ++i) {
       Image<std::uint8_t> m, t;
-      extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t, &dev_result.mask_ahead);
+      extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t,
+                       {&dev_result.mask_ahead, &dev_result.nmd_class});
       fused[options.fusions[i + 1]].add(m.to(Device::CPU), gt->alpha);
       trimaps[options.fusions[i + 1]].add(t.to(Device::CPU), gt->alpha);
     }

@@ -100,7 +100,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
-    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, &r.mask_ahead);
+    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {&r.mask_ahead, &r.nmd_class});
   }
   if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;

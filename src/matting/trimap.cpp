@@ -54,31 +54,39 @@ void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& 
 
 void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
                               const Image<std::uint8_t>& mask_depth, Image<std::uint8_t>& mask,
-                              Image<std::uint8_t>& trimap, const Image<std::uint8_t>* depth_ahead) {
+                              Image<std::uint8_t>& trimap, DepthEvidence evidence) {
   const Device d = mask_color.device();
   if (mask_depth.device() != d || mask_depth.width() != mask_color.width() ||
       mask_depth.height() != mask_color.height())
     throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
-  if (depth_ahead && (depth_ahead->device() != d || depth_ahead->width() != mask_color.width() ||
-                      depth_ahead->height() != mask_color.height()))
-    throw std::invalid_argument("TrimapGenerator: the depth-ahead mask differs from the masks");
+  for (const Image<std::uint8_t>* e : {evidence.ahead, evidence.nmd_class})
+    if (e && (e->device() != d || e->width() != mask_color.width() || e->height() != mask_color.height()))
+      throw std::invalid_argument("TrimapGenerator: depth-ahead mask or NMD classes differ from the masks");
   const int w = mask_color.width(), h = mask_color.height();
   boundary_.resize(w, h, d);
   mask.resize(w, h, d);
   trimap.resize(w, h, d);
   const bool adaptive = opt_.fusion == Fusion::Adaptive;
   const bool interior = adaptive && opt_.depth_interior_radius > 0;
-  const bool rescue = adaptive && opt_.color_rescue && depth_ahead != nullptr;
+  const bool rescue = adaptive && opt_.color_rescue && evidence.ahead != nullptr;
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
                  opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0};
   if (adaptive)
     mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
     boundary_.set_zero();
-  if (interior) morph(mask_depth, interior_, opt_.depth_interior_radius, false, 1);  // 3x3 cross
+  if (interior) {
+    const Image<std::uint8_t>* measured = &mask_depth;
+    if (evidence.nmd_class) {
+      measured_.resize(w, h, d);
+      measured_mask(mask_depth.view(), evidence.nmd_class->view(), measured_.view(), d);
+      measured = &measured_;
+    }
+    morph(*measured, interior_, opt_.depth_interior_radius, false, 1);  // 3x3 cross
+  }
   fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(),
              interior ? interior_.cview() : ImageView<const std::uint8_t>{},
-             rescue ? depth_ahead->cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
+             rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
   morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
   morph(mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
   trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);

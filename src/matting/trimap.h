@@ -23,8 +23,8 @@ struct TrimapOptions {
   int boundary_distance = 5;         // [1, inf) colour mask when a boundary is closer than this
   int diamond_radius = 2;            // [1, 8] structuring element |dx|+|dy| <= r (5x5 diamond)
   // Ours, adaptive fusion only (mask_impl.h FuseMasks; measured in README.md); 0 / false = the
-  // thesis' rule. Near a depth boundary the colour mask OR the depth mask eroded this many
-  // steps of the 3x3 cross (the pixels at least r px inside it):
+  // thesis' rule. Near a depth boundary the colour mask OR the depth mask's measured-depth
+  // pixels eroded this many steps of the 3x3 cross (those at least r px inside it):
   int depth_interior_radius = 1;     // [0, 8]
   // Away from it, the depth mask OR colour foreground whose depth lies in front of the
   // background's (BackgroundModel's depth-ahead mask):
@@ -34,16 +34,23 @@ struct TrimapOptions {
   void validate() const;             // throws UsageError
 };
 
+// What the fusion's extensions read besides the masks (same size and device; may be absent).
+struct DepthEvidence {
+  // BackgroundModel's depth-ahead mask for the colour rescue; absent: no pixel counts as
+  // ahead (the rescue adds nothing).
+  const Image<std::uint8_t>* ahead = nullptr;
+  // The preprocessing's NMD classes; the depth interior keeps measured pixels only. Absent:
+  // every depth-mask pixel counts as measured.
+  const Image<std::uint8_t>* nmd_class = nullptr;
+};
+
 class TrimapGenerator {
  public:
   explicit TrimapGenerator(TrimapOptions options = {});
   const TrimapOptions& options() const { return opt_; }
   // Masks on one device; writes the fused mask and the trimap (resized on that device).
-  // depth_ahead: BackgroundModel's depth-ahead mask for the colour rescue; without it no pixel
-  // counts as ahead (the rescue adds nothing).
   void process(const Image<std::uint8_t>& mask_color, const Image<std::uint8_t>& mask_depth,
-               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap,
-               const Image<std::uint8_t>* depth_ahead = nullptr);
+               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap, DepthEvidence evidence = {});
   // The depth-mask boundary map of the last call (adaptive fusion only).
   const Image<std::uint8_t>& boundary() const { return boundary_; }
 
@@ -53,7 +60,7 @@ class TrimapGenerator {
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, interior_, eroded_, dilated_, scratch_;
+  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_;
 };
 
 }  // namespace t3d::matting

@@ -50,11 +50,11 @@ void fusion_f(const std::string& scene, int first, int last, Counts& ours, Count
     if (!r || r->index < first || r->index > last) continue;
     ours.add(r->mask, alpha.at(r->index));
     Image<std::uint8_t> m, t;
-    t_thesis.process(r->mask_color, r->mask_depth, m, t, &r->mask_ahead);
+    t_thesis.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
     thesis.add(m, alpha.at(r->index));
-    t_interior.process(r->mask_color, r->mask_depth, m, t, &r->mask_ahead);
+    t_interior.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
     interior_only.add(m, alpha.at(r->index));
-    t_rescue.process(r->mask_color, r->mask_depth, m, t, &r->mask_ahead);
+    t_rescue.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
     rescue_only.add(m, alpha.at(r->index));
   }
 }

@@ -163,8 +163,15 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
   for (int y = 38; y < 42; ++y)
     for (int x = 2; x < 8; ++x) c(x, y) = 255;  // cast shadow: colour only
   ahead(30, 20) = 255;                          // ahead inside the person: changes nothing
+  // Hole-filled depth (class noise) inside the gap's lower rows: not measured, so no interior
+  // there when the classes are given.
+  Image<std::uint8_t> nmd(W, H, std::uint8_t(kClassValid));
+  for (int y = 20; y < 24; ++y)
+    for (int x = 12; x < 16; ++x) nmd(x, y) = kClassNoise;
+  bool with_nmd = false;
   auto inside = [&](int x, int y) {
-    return d(std::clamp(x, 0, W - 1), std::clamp(y, 0, H - 1)) != 0;
+    const int xx = std::clamp(x, 0, W - 1), yy = std::clamp(y, 0, H - 1);
+    return d(xx, yy) != 0 && (!with_nmd || nmd(xx, yy) == kClassValid);
   };
   auto near_edge = [&](int x, int y) {
     for (int dy = -3; dy <= 3; ++dy)
@@ -175,14 +182,20 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
       }
     return false;
   };
-  for (const auto& [radius, rescue] : {std::pair<int, bool>{1, true}, {1, false}, {0, true}}) {
+  struct Case {
+    int radius;
+    bool rescue, nmd;
+  };
+  for (const auto& [radius, rescue, use_nmd] : {Case{1, true, false}, Case{1, false, false},
+                                                Case{0, true, false}, Case{1, true, true}}) {
+    with_nmd = use_nmd;
     TrimapOptions o;
     o.depth_interior_radius = radius;
     o.color_rescue = rescue;
     TrimapGenerator gen(o);
     Image<std::uint8_t> mask, trimap;
-    const auto da = on_device(ahead);
-    gen.process(on_device(c), on_device(d), mask, trimap, &da);
+    const auto da = on_device(ahead), dn = on_device(nmd);
+    gen.process(on_device(c), on_device(d), mask, trimap, {&da, use_nmd ? &dn : nullptr});
     const auto hm = mask.to(Device::CPU);
     int gap_kept = 0;
     for (int y = 0; y < H; ++y)
@@ -191,14 +204,16 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
                               inside(x, y - 1) && inside(x, y + 1);
         const bool cc = c(x, y) != 0, dd = d(x, y) != 0, aa = ahead(x, y) != 0;
         const bool want = near_edge(x, y) ? (cc || interior) : (dd || (rescue && cc && aa));
-        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " radius " << radius << " rescue " << rescue;
+        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " radius " << radius << " rescue " << rescue
+                                       << " nmd " << use_nmd;
         if (y >= 16 && y < 24 && x >= 13 && x < 15) gap_kept += hm(x, y) != 0;
       }
     // The properties the rule is for: the hand is kept only with the rescue, the shadow never,
     // the camouflaged pixels 1-2 px inside the depth edge only with the interior.
     EXPECT_EQ(hm(50, 4) != 0, rescue);
     EXPECT_EQ(hm(4, 40), 0);
-    EXPECT_EQ(gap_kept, radius > 0 ? 16 : 0);
+    // 2 columns x 8 rows; with the classes the filled rows 20-23 and row 19 above them drop out.
+    EXPECT_EQ(gap_kept, radius == 0 ? 0 : (use_nmd ? 6 : 16));
   }
   // Without an ahead mask the rescue adds nothing.
   TrimapGenerator gen{TrimapOptions{}};
@@ -244,9 +259,12 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     c.data()[i] = on(rng) ? 255 : 0;
     d.data()[i] = (i / 83) % 20 > 5 && (i % 83) % 30 > 4 ? 255 : (on(rng) ? 255 : 0);
   }
-  Image<std::uint8_t> ahead(83, 61, Device::CPU);
-  for (std::size_t i = 0; i < c.size(); ++i) ahead.data()[i] = on(rng) ? 255 : 0;
-  const auto dahead = on_device(ahead);
+  Image<std::uint8_t> ahead(83, 61, Device::CPU), nmd(83, 61, Device::CPU);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    ahead.data()[i] = on(rng) ? 255 : 0;
+    nmd.data()[i] = std::uint8_t(rng() % 3);
+  }
+  const auto dahead = on_device(ahead), dnmd = on_device(nmd);
   struct Mode {
     Fusion f;
     BoundaryKernel kernel;
@@ -265,8 +283,8 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     o.depth_interior_radius = interior;
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
-    ref.process(c, d, rm, rt, &ahead);
-    dev.process(on_device(c), on_device(d), dm, dt, &dahead);
+    ref.process(c, d, rm, rt, {&ahead, &nmd});
+    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd});
     const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
     const auto hb = dev.boundary().to(Device::CPU);
     for (std::size_t i = 0; i < c.size(); ++i) {

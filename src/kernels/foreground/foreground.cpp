@@ -117,6 +117,13 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
   T3D_DISPATCH(device, fuse_masks, color, depth, boundary, depth_interior, ahead, out, p);
 }
 
+void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
+                   ImageView<std::uint8_t> out, Device device) {
+  same_size(mask, out, "measured_mask");
+  same_size(nmd_class, out, "measured_mask (nmd class)");
+  T3D_DISPATCH(device, measured_mask, mask, nmd_class, out);
+}
+
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
                    bool dilate, Device device) {
   same_size(in, out, "morph_diamond");

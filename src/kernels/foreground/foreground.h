@@ -49,6 +49,9 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
                 ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> out,
                 const FusionParams& p, Device device);
+// out = 255 where mask is foreground and nmd_class is kClassValid (measured depth), else 0.
+void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
+                   ImageView<std::uint8_t> out, Device device);
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
                    bool dilate, Device device);
 void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
@@ -75,6 +78,8 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   void fuse_masks(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&); \
+  void measured_mask(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,             \
+                     ImageView<std::uint8_t>);                                                 \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \
   void trimap_from_morph(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,         \
                          ImageView<std::uint8_t>);

@@ -15,6 +15,10 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
   parallel_for_2d_cpu(out.width, out.height,
                        kernels::FuseMasks{color, depth, boundary, depth_interior, ahead, out, p});
 }
+void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
+                   ImageView<std::uint8_t> out) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::MeasuredMask{mask, nmd_class, out});
+}
 void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out, int radius,
                    bool dilate) {
   parallel_for_2d_cpu(out.width, out.height, kernels::MorphDiamond{in, out, radius, dilate});

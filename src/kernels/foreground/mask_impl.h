@@ -60,10 +60,12 @@ struct MaskBoundary {
 // distance 5, any boundary pixel of the window qualifies: the farthest is sqrt(18) < 5 away).
 // Window pixels outside the image are skipped. Two extensions of the adaptive rule (ours, each a
 // FusionParams flag; both off = the thesis' rule; measured in src/matting/README.md):
-//  - depth_interior: near a boundary, colour OR depth_interior (the depth mask eroded, by
-//    TrimapGenerator, with the 3x3 cross). The depth edge is unreliable by 1-2 px (lateral noise,
-//    colour/depth misregistration), which is why the thesis takes colour there; a pixel deeper
-//    inside the depth mask is foreground even where the clothing matches the wall's colour.
+//  - depth_interior: near a boundary, colour OR depth_interior (the depth mask's pixels with
+//    measured depth, MeasuredMask, eroded by TrimapGenerator with the 3x3 cross). The depth edge
+//    is unreliable by 1-2 px (lateral noise, colour/depth misregistration), and hole-filled depth
+//    next to an occluder can carry its depth several px into the background, which is why the
+//    thesis takes colour there; a measured pixel deeper inside the depth mask is foreground even
+//    where the clothing matches the wall's colour.
 //  - color_rescue: away from a boundary, depth OR (colour AND ahead), ahead = measured depth in
 //    front of the background model's (DepthAheadMask): a hand on the wall, whose depth the depth
 //    mask cannot separate from the wall's, is kept by its colour, while colour-only foreground
@@ -103,6 +105,16 @@ struct FuseMasks {
         v = d || (p.color_rescue && c && ahead(x, y) != 0);
     }
     out(x, y) = v ? 255 : 0;
+  }
+};
+
+// The mask's pixels whose depth was measured (nmd class valid): 255, else 0.
+struct MeasuredMask {
+  ImageView<const std::uint8_t> mask, nmd_class;
+  ImageView<std::uint8_t> out;
+
+  T3D_HD void operator()(int x, int y) const {
+    out(x, y) = mask(x, y) != 0 && nmd_class(x, y) == kClassValid ? 255 : 0;
   }
 };
 
