@@ -20,8 +20,8 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
          "or thesis ([1,1,6,-1,-1] in {4, 8})")
       ->check(CLI::IsMember({"symmetric", "thesis"}));
   app.add_option("--depth-interior-radius", fo.trimap.depth_interior_radius,
-                 "adaptive fusion near a depth edge: colour OR the depth mask eroded this many 3x3-cross "
-                 "steps (0: the thesis' colour mask alone)");
+                 "adaptive fusion near a depth edge: colour OR the depth mask's measured-depth pixels eroded "
+                 "this many 3x3-cross steps (0: the thesis' colour mask alone)");
   app.add_flag("--color-rescue,!--no-color-rescue", fo.trimap.color_rescue,
                "adaptive fusion away from a depth edge: depth OR colour where the depth lies in front of "
                "the background's (--no-color-rescue: the thesis' depth mask alone)");
