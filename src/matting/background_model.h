@@ -54,8 +54,8 @@ struct BackgroundModelOptions {
   int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
   // (0, inf) ours: the depth-ahead mask (DepthAheadParams) marks measured depth at least this
   // many disparity steps in front of the background's; used by the adaptive fusion's colour
-  // rescue (TrimapOptions::color_rescue). 2 steps: 1 is the sensor's own quantization noise
-  // (measured, README.md).
+  // rescue (TrimapOptions::color_rescue). 2 steps: the best of 1-4 on actor-1..7 (README.md,
+  // stage 3); 1 step lets quantization noise on the wall through.
   float depth_ahead_steps = 2.f;
   void validate() const;
 };

@@ -93,14 +93,17 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
     StageTimer t(opt_.time_stages, d, times_.preprocess);
     preprocess_.process(prev, cur, next, geometry_, r.depth_filled, r.nmd_class);
   }
+  // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks
+  // runs the other modes on this result too).
+  Image<std::uint8_t>* ahead = opt_.trimap.color_rescue ? &r.mask_ahead : nullptr;
   {
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
-                        &r.nmd_class, &r.mask_ahead);
+                        &r.nmd_class, ahead);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
-    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {&r.mask_ahead, &r.nmd_class});
+    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {ahead, &r.nmd_class});
   }
   if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;

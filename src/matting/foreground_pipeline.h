@@ -31,7 +31,7 @@ struct ForegroundResult {
   int index = 0;                  // frame index in the sequence
   bool background_frame = false;  // one of the background-learning frames
   Image<std::uint8_t> mask_color, mask_depth, mask, trimap;  // 0/255; trimap 0/128/255
-  Image<std::uint8_t> mask_ahead;  // 0/255 depth ahead of the background (BackgroundModel)
+  Image<std::uint8_t> mask_ahead;  // 0/255 depth ahead of the background; empty without the colour rescue
   Image<std::uint16_t> depth_filled;                          // raw units, NMD filled
   Image<std::uint8_t> nmd_class;                              // NmdClass per pixel
   Image<Rgb8> color;  // the input colour, with ForegroundOptions::keep_color (else empty)
