@@ -14,11 +14,11 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
   app.add_option_function<std::string>(
          "--boundary-kernel",
          [&fo](const std::string& v) {
-           fo.trimap.boundary_kernel = v == "thesis" ? BoundaryKernel::Thesis : BoundaryKernel::Symmetric;
+           fo.trimap.boundary_kernel = matting::boundary_kernel_from_string(v);
          },
-         "adaptive fusion: depth-mask boundary kernel, symmetric ([-1,-1,6,-1,-1] == 4, the issue's) "
-         "or thesis ([1,1,6,-1,-1] in {4, 8})")
-      ->check(CLI::IsMember({"symmetric", "thesis"}));
+         "adaptive fusion: depth-mask boundary kernel, thin ([-1,-1,6,-1,-1] >= 4: symmetric's plus "
+         "runs of 1-2 px, the default), symmetric (== 4, the issue's) or thesis ([1,1,6,-1,-1] in {4, 8})")
+      ->check(CLI::IsMember({"thin", "symmetric", "thesis"}));
   app.add_option("--depth-interior-radius", fo.trimap.depth_interior_radius,
                  "adaptive fusion near a depth edge: colour OR the depth mask's measured-depth pixels eroded "
                  "this many 3x3-cross steps (0: the thesis' colour mask alone)");
@@ -50,7 +50,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
   return {{"edge_search_px", fo.preprocess.edge_search_px},
           {"vertical_vote", fo.preprocess.vertical_vote},
           {"split_margin_px", fo.preprocess.split_margin_px},
-          {"boundary_kernel", fo.trimap.boundary_kernel == BoundaryKernel::Thesis ? "thesis" : "symmetric"},
+          {"boundary_kernel", matting::to_string(fo.trimap.boundary_kernel)},
           {"depth_interior_radius", fo.trimap.depth_interior_radius},
           {"color_rescue", fo.trimap.color_rescue},
           {"depth_ahead_steps", fo.background.depth_ahead_steps},

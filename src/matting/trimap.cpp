@@ -21,6 +21,22 @@ std::string to_string(Fusion f) {
   return "?";
 }
 
+BoundaryKernel boundary_kernel_from_string(const std::string& name) {
+  if (name == "thin") return BoundaryKernel::Thin;
+  if (name == "symmetric") return BoundaryKernel::Symmetric;
+  if (name == "thesis") return BoundaryKernel::Thesis;
+  throw UsageError("unknown boundary kernel '" + name + "' (thin, symmetric, thesis)");
+}
+
+std::string to_string(BoundaryKernel k) {
+  switch (k) {
+    case BoundaryKernel::Thin: return "thin";
+    case BoundaryKernel::Symmetric: return "symmetric";
+    case BoundaryKernel::Thesis: return "thesis";
+  }
+  return "?";
+}
+
 void TrimapOptions::validate() const {
   if (boundary_dot < -4 || boundary_dot > 6) throw UsageError("trimap: boundary_dot must be in -4..6");
   if (window_radius < 0 || window_radius > 8) throw UsageError("trimap: window_radius must be in 0..8");

@@ -12,13 +12,15 @@ namespace t3d::matting {
 
 Fusion fusion_from_string(const std::string& name);  // intersection | union | adaptive
 std::string to_string(Fusion f);
+BoundaryKernel boundary_kernel_from_string(const std::string& name);  // thin | symmetric | thesis
+std::string to_string(BoundaryKernel k);
 
 struct TrimapOptions {
   Fusion fusion = Fusion::Adaptive;  // how the colour and depth masks are combined
-  // Depth-mask boundary test (mask_impl.h): Symmetric = the issue's [-1,-1,6,-1,-1] == boundary_dot,
-  // Thesis = [1,1,6,-1,-1] in {4, 8}.
-  BoundaryKernel boundary_kernel = BoundaryKernel::Symmetric;
-  int boundary_dot = 4;              // {-4..6} Symmetric: boundary where dot([-1,-1,6,-1,-1], m5) equals it
+  // Depth-mask boundary test (mask_impl.h): Thin (ours) = [-1,-1,6,-1,-1] >= boundary_dot, i.e.
+  // the Symmetric (== boundary_dot) plus runs of 1-2 px; Thesis = [1,1,6,-1,-1] in {4, 8}.
+  BoundaryKernel boundary_kernel = BoundaryKernel::Thin;
+  int boundary_dot = 4;              // {-4..6} Symmetric / Thin: dot([-1,-1,6,-1,-1], m5) == / >= it
   int window_radius = 3;             // [0, 8] nearest depth boundary searched in (2r+1)^2 (7x7)
   int boundary_distance = 5;         // [1, inf) colour mask when a boundary is closer than this
   int diamond_radius = 2;            // [1, 8] structuring element |dx|+|dy| <= r (5x5 diamond)

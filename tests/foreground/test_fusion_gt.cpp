@@ -1,13 +1,16 @@
-// The adaptive fusion's two extensions (depth interior near the depth edge, colour rescue away
-// from it; mask_impl.h FuseMasks) against the synthetic sequences' ground-truth alpha (> 0.5):
-// on actor-2 (colour camouflage at the silhouette) and actor-3 (a hand flat on the wall, depth
-// camouflage) each raises the fused mask's F-measure above the thesis' rule on the same masks.
+// Our extensions of the adaptive fusion (the depth interior near the depth edge and the colour
+// rescue away from it, mask_impl.h FuseMasks; the thin boundary kernel, MaskBoundary) against the
+// synthetic sequences' ground-truth alpha (> 0.5): on actor-2 (colour camouflage at the
+// silhouette) and actor-3 (a hand flat on the wall, depth camouflage) each extension raises the
+// fused mask's F-measure above the thesis' rule on the same masks; on actor-1 the thin kernel
+// removes the depth mask's speckle at the background's own depth edges.
 #include <gtest/gtest.h>
 
 #include <iostream>
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "datasets/generator.h"
 #include "matting/foreground_pipeline.h"
@@ -28,18 +31,16 @@ struct Counts {
   }
 };
 
-// F of the default fusion (the pipeline's mask), of the thesis' rule, and of each extension
-// alone, on frames [first, last] of `scene` (60 background frames).
-void fusion_f(const std::string& scene, int first, int last, Counts& ours, Counts& thesis,
-              Counts& interior_only, Counts& rescue_only) {
+// F of the default fusion (the pipeline's mask) and of each variant in `variants`, run on the
+// pipeline's own masks, on frames [first, last] of `scene` (60 background frames).
+std::vector<Counts> fusion_f(const std::string& scene, int first, int last, Counts& ours,
+                             const std::vector<matting::TrimapOptions>& variants) {
   synth::GenOptions g;
   g.frames = last + 2;
   auto gen = synth::make_generator(scene, g);
   matting::ForegroundPipeline pipe(gen->info(), matting::ForegroundOptions{});
-  matting::TrimapOptions o_thesis, o_interior, o_rescue;
-  o_thesis.depth_interior_radius = o_rescue.depth_interior_radius = 0;
-  o_thesis.color_rescue = o_interior.color_rescue = false;
-  matting::TrimapGenerator t_thesis(o_thesis), t_interior(o_interior), t_rescue(o_rescue);
+  std::vector<matting::TrimapGenerator> fusions(variants.begin(), variants.end());
+  std::vector<Counts> counts(variants.size());
   std::map<int, Image<float>> alpha;
   for (int i = 0; i <= last + 1; ++i) {
     synth::SynthFrame f;
@@ -49,31 +50,64 @@ void fusion_f(const std::string& scene, int first, int last, Counts& ours, Count
     auto r = pipe.push(f.frame);
     if (!r || r->index < first || r->index > last) continue;
     ours.add(r->mask, alpha.at(r->index));
-    Image<std::uint8_t> m, t;
-    t_thesis.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
-    thesis.add(m, alpha.at(r->index));
-    t_interior.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
-    interior_only.add(m, alpha.at(r->index));
-    t_rescue.process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
-    rescue_only.add(m, alpha.at(r->index));
+    for (std::size_t k = 0; k < fusions.size(); ++k) {
+      Image<std::uint8_t> m, t;
+      fusions[k].process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
+      counts[k].add(m, alpha.at(r->index));
+    }
   }
+  return counts;
+}
+
+// The thesis' rule with the boundary kernel, and each of our extensions alone.
+matting::TrimapOptions thesis_rule() {
+  matting::TrimapOptions o;
+  o.boundary_kernel = BoundaryKernel::Symmetric;
+  o.depth_interior_radius = 0;
+  o.color_rescue = false;
+  return o;
+}
+matting::TrimapOptions with_interior() {
+  auto o = thesis_rule();
+  o.depth_interior_radius = matting::TrimapOptions{}.depth_interior_radius;
+  return o;
+}
+matting::TrimapOptions with_rescue() {
+  auto o = thesis_rule();
+  o.color_rescue = true;
+  return o;
 }
 }  // namespace
 
 TEST(FusionGroundTruth, InteriorRaisesFUnderColourCamouflage) {
-  Counts ours, thesis, interior, rescue;
-  fusion_f("actor-2", 95, 115, ours, thesis, interior, rescue);
-  std::cout << "actor-2 F: thesis " << thesis.f() << ", interior " << interior.f() << ", rescue "
-            << rescue.f() << ", both " << ours.f() << "\n";
-  EXPECT_GT(interior.f(), thesis.f() + 0.03);
-  EXPECT_GT(ours.f(), thesis.f() + 0.03);
+  Counts ours;
+  const auto v = fusion_f("actor-2", 95, 115, ours, {thesis_rule(), with_interior(), with_rescue()});
+  std::cout << "actor-2 F: thesis " << v[0].f() << ", interior " << v[1].f() << ", rescue " << v[2].f()
+            << ", default " << ours.f() << "\n";
+  EXPECT_GT(v[1].f(), v[0].f() + 0.03);
+  EXPECT_GT(ours.f(), v[0].f() + 0.03);
 }
 
 TEST(FusionGroundTruth, RescueRaisesFUnderDepthCamouflage) {
-  Counts ours, thesis, interior, rescue;
-  fusion_f("actor-3", 80, 105, ours, thesis, interior, rescue);
-  std::cout << "actor-3 F: thesis " << thesis.f() << ", interior " << interior.f() << ", rescue "
-            << rescue.f() << ", both " << ours.f() << "\n";
-  EXPECT_GT(rescue.f(), thesis.f() + 0.05);
-  EXPECT_GT(ours.f(), thesis.f() + 0.05);
+  Counts ours;
+  const auto v = fusion_f("actor-3", 80, 105, ours, {thesis_rule(), with_interior(), with_rescue()});
+  std::cout << "actor-3 F: thesis " << v[0].f() << ", interior " << v[1].f() << ", rescue " << v[2].f()
+            << ", default " << ours.f() << "\n";
+  EXPECT_GT(v[2].f(), v[0].f() + 0.05);
+  EXPECT_GT(ours.f(), v[0].f() + 0.05);
+}
+
+TEST(FusionGroundTruth, ThinBoundaryDropsDepthSpeckleAtBackgroundEdges) {
+  // actor-1: the chair's outline and a shelf edge flicker between two depths (lateral noise), so
+  // the depth mask has 1-2 px speckle there, ~160 px per frame, which the symmetric kernel never
+  // marks as boundary. With the thin kernel (the default) those pixels take the colour mask.
+  matting::TrimapOptions symmetric;
+  symmetric.boundary_kernel = BoundaryKernel::Symmetric;
+  Counts ours;
+  const auto v = fusion_f("actor-1", 95, 110, ours, {symmetric});
+  std::cout << "actor-1 F: symmetric kernel " << v[0].f() << " (fp " << v[0].fp << "), thin (default) "
+            << ours.f() << " (fp " << ours.fp << ")\n";
+  EXPECT_GT(ours.f(), v[0].f() + 0.002);
+  EXPECT_LT(ours.fp, 0.8 * v[0].fp);
+  EXPECT_LE(ours.fn, 1.05 * v[0].fn);  // the speckle was no foreground: recall is not paid for it
 }

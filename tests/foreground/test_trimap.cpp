@@ -106,6 +106,86 @@ TEST_P(TrimapTest, ThesisKernelMarksTheEndsOfRunsAfterTwoBackgroundPixels) {
   }
 }
 
+TEST_P(TrimapTest, ThinKernelAddsRunsOfOneOrTwoPixelsToTheSymmetricOnes) {
+  // Thin ([-1,-1,6,-1,-1] >= 4): boundary exactly where, in some direction, the centre is
+  // foreground and at least two of the four others are background (clamped reads), on random
+  // masks; it contains the symmetric kernel's boundary; isolated pixels and lines 1-2 px wide
+  // are boundary throughout, the inside of a wider region is not.
+  std::mt19937 rng(7);
+  std::bernoulli_distribution on(0.6);
+  const int W = 47, H = 35;
+  Image<std::uint8_t> m(W, H, std::uint8_t(0));
+  for (int y = 3; y < 20; ++y)
+    for (int x = 3; x < 44; ++x) m(x, y) = on(rng) ? 255 : 0;
+  m(6, 27) = 255;                                              // isolated pixel
+  for (int x = 12; x < 24; ++x) m(x, 26) = 255;                // 1-px line
+  for (int y = 22; y < 33; ++y) m(30, y) = m(31, y) = 255;     // 2-px line
+  for (int y = 22; y < 33; ++y)
+    for (int x = 36; x < 44; ++x) m(x, y) = 255;               // 8x11 block
+  const auto dm = on_device(m);
+  Image<std::uint8_t> thin(W, H, device()), sym(W, H, device());
+  mask_boundary(dm.view(), thin.view(), 4, BoundaryKernel::Thin, device());
+  mask_boundary(dm.view(), sym.view(), 4, BoundaryKernel::Symmetric, device());
+  const auto ht = thin.to(Device::CPU), hs = sym.to(Device::CPU);
+  const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  int only_thin = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      bool ref = false;
+      for (auto& dir : dirs) {
+        int background = 0;
+        for (int i : {-2, -1, 1, 2}) {
+          const int xx = std::clamp(x + i * dir[0], 0, W - 1), yy = std::clamp(y + i * dir[1], 0, H - 1);
+          background += m(xx, yy) == 0;
+        }
+        ref = ref || (m(x, y) != 0 && background >= 2);
+      }
+      ASSERT_EQ(ht(x, y) != 0, ref) << x << "," << y;
+      if (hs(x, y)) ASSERT_TRUE(ht(x, y)) << x << "," << y;
+      only_thin += ht(x, y) && !hs(x, y);
+    }
+  EXPECT_GT(only_thin, 20);
+  EXPECT_TRUE(ht(6, 27) && !hs(6, 27));
+  for (int x = 12; x < 24; ++x) ASSERT_TRUE(ht(x, 26)) << x;
+  for (int y = 22; y < 33; ++y) ASSERT_TRUE(ht(30, y) && ht(31, y)) << y;
+  for (int y = 25; y < 30; ++y)
+    for (int x = 39; x < 41; ++x) ASSERT_FALSE(ht(x, y)) << x << "," << y;  // 3 px inside the block
+}
+
+TEST_P(TrimapTest, ThinKernelLetsTheColourMaskRejectDepthSpeckle) {
+  // Depth: a person (rectangle) plus speckle far from it, as at a background depth edge: single
+  // pixels, a 1-px and a 2-px line; colour: the person only. With the default (thin) kernel the
+  // speckle takes the colour mask and the fused mask is the person; the symmetric kernel keeps most
+  // of it.
+  const int W = 64, H = 48;
+  const auto c = rect(W, H, 10, 8, 30, 40);
+  auto d = c.clone();
+  for (auto [x, y] : {std::pair<int, int>{45, 6}, {52, 20}, {40, 44}}) d(x, y) = 255;
+  for (int y = 10; y < 30; ++y) d(58, y) = 255;
+  for (int x = 38; x < 60; ++x) d(x, 32) = d(x, 33) = 255;
+  Image<std::uint8_t> ahead(W, H, std::uint8_t(0)), nmd(W, H, std::uint8_t(kClassValid));
+  const auto da = on_device(ahead), dn = on_device(nmd);
+  for (auto kernel : {BoundaryKernel::Thin, BoundaryKernel::Symmetric}) {
+    TrimapOptions o;
+    o.boundary_kernel = kernel;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    gen.process(on_device(c), on_device(d), mask, trimap, {&da, &dn});
+    const auto hm = mask.to(Device::CPU);
+    int speckle = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (x > 34) speckle += hm(x, y) != 0;
+        else if (kernel == BoundaryKernel::Thin) ASSERT_EQ(hm(x, y), c(x, y)) << x << "," << y;
+      }
+    if (kernel == BoundaryKernel::Thin) EXPECT_EQ(speckle, 0);
+    else {  // only the lines' ends are symmetric boundaries ([F,F,F,B,B]); the rest is kept
+      EXPECT_TRUE(hm(45, 6) && hm(52, 20) && hm(40, 44));
+      EXPECT_GT(speckle, (3 + 20 + 44) / 2);
+    }
+  }
+}
+
 TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
   // Depth: a rectangle; colour: the same rectangle shifted, plus a far blob (a colour shadow).
   const auto d = rect(50, 40, 10, 10, 35, 30);
@@ -275,7 +355,9 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
                         {Fusion::Adaptive, BoundaryKernel::Symmetric, 1},
                         {Fusion::Adaptive, BoundaryKernel::Symmetric, 2},
                         {Fusion::Adaptive, BoundaryKernel::Symmetric, 0},
-                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1}};
+                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 1},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 0}};
   for (const auto& [f, kernel, interior] : modes) {
     TrimapOptions o;
     o.fusion = f;

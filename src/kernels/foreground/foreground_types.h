@@ -99,14 +99,14 @@ struct BilateralTables {
 };
 
 // Depth-mask boundary kernels of the adaptive fusion (mask_impl.h, MaskBoundary, says which is which).
-enum class BoundaryKernel : int { Symmetric = 0, Thesis = 1 };
+enum class BoundaryKernel : int { Symmetric = 0, Thesis = 1, Thin = 2 };
 
 // Mask fusion modes (thesis 4.4.2 and the ablation of Fig. 4.9).
 enum class Fusion : int { Intersection = 0, Union = 1, Adaptive = 2 };
 
 struct FusionParams {
   Fusion mode;
-  int boundary_dot;     // depth-mask boundary where dot([-1,-1,6,-1,-1], m) == this (4)
+  int boundary_dot;     // depth-mask boundary where dot([-1,-1,6,-1,-1], m) == this (4; Thin: >=)
   int window_radius;    // the nearest boundary is searched in (2r+1)^2 (3 -> 7x7)
   int distance_sq;      // colour mask when (distance to the nearest boundary)^2 < this (5^2)
   // Ours (adaptive only; 0 = the thesis' rule, see mask_impl.h FuseMasks):

@@ -30,6 +30,13 @@ T3D_HD inline int mask_at(ImageView<const std::uint8_t> m, int x, int y) {
 //    this kernel alone (the PDF's text lost the sign positions; two minus signs remain): 4 is the
 //    first pixel of a foreground run of >= 3 after two background pixels, 8 the last one before two.
 //    Isolated or two-pixel foreground runs and one-pixel gaps are no boundary.
+//  - Thin (ours, the default): [-1,-1,6,-1,-1] >= `dot` (4): a foreground centre with at least two
+//    background pixels among the four others, i.e. Symmetric's six patterns plus foreground runs
+//    of one or two pixels along the direction. Both kernels above leave such runs out, so an
+//    isolated depth-mask pixel or a 1-2 px line is never near a boundary and the fusion keeps
+//    it from the depth mask. Those are the depth mask's speckle at the background's own depth
+//    edges (a chair's outline flickers between the chair's and the wall's depth by the sensor's
+//    lateral noise): marked as boundary they take the colour mask, which is clean there.
 struct MaskBoundary {
   ImageView<const std::uint8_t> mask;
   ImageView<std::uint8_t> boundary;  // 255 boundary, 0 otherwise
@@ -47,6 +54,8 @@ struct MaskBoundary {
       if (kernel == BoundaryKernel::Thesis) {
         const int v = 6 * c + before - after;
         b = v == 4 || v == 8;
+      } else if (kernel == BoundaryKernel::Thin) {
+        b = 6 * c - before - after >= dot;
       } else {
         b = 6 * c - before - after == dot;
       }
