@@ -77,24 +77,25 @@ matting::TrimapOptions with_rescue() {
   o.color_rescue = true;
   return o;
 }
+
+// On frames [first, last] of `scene`: the extension `which` (1 interior, 2 rescue) alone and the
+// default fusion each raise F above the thesis' rule by more than `gain`.
+void expect_extension_gain(const std::string& scene, int first, int last, int which, double gain) {
+  Counts ours;
+  const auto v = fusion_f(scene, first, last, ours, {thesis_rule(), with_interior(), with_rescue()});
+  std::cout << scene << " F: thesis " << v[0].f() << ", interior " << v[1].f() << ", rescue " << v[2].f()
+            << ", default " << ours.f() << "\n";
+  EXPECT_GT(v[which].f(), v[0].f() + gain);
+  EXPECT_GT(ours.f(), v[0].f() + gain);
+}
 }  // namespace
 
 TEST(FusionGroundTruth, InteriorRaisesFUnderColourCamouflage) {
-  Counts ours;
-  const auto v = fusion_f("actor-2", 95, 115, ours, {thesis_rule(), with_interior(), with_rescue()});
-  std::cout << "actor-2 F: thesis " << v[0].f() << ", interior " << v[1].f() << ", rescue " << v[2].f()
-            << ", default " << ours.f() << "\n";
-  EXPECT_GT(v[1].f(), v[0].f() + 0.03);
-  EXPECT_GT(ours.f(), v[0].f() + 0.03);
+  expect_extension_gain("actor-2", 95, 115, 1, 0.03);
 }
 
 TEST(FusionGroundTruth, RescueRaisesFUnderDepthCamouflage) {
-  Counts ours;
-  const auto v = fusion_f("actor-3", 80, 105, ours, {thesis_rule(), with_interior(), with_rescue()});
-  std::cout << "actor-3 F: thesis " << v[0].f() << ", interior " << v[1].f() << ", rescue " << v[2].f()
-            << ", default " << ours.f() << "\n";
-  EXPECT_GT(v[2].f(), v[0].f() + 0.05);
-  EXPECT_GT(ours.f(), v[0].f() + 0.05);
+  expect_extension_gain("actor-3", 80, 105, 2, 0.05);
 }
 
 TEST(FusionGroundTruth, ThinBoundaryDropsDepthSpeckleAtBackgroundEdges) {
