@@ -62,7 +62,7 @@ void stage(benchmark::State& state, Device d, int which) {
   const matting::ShadowGeometry g{580.f, 0.075f, 1000.f};
   const DepthToDisparity disp{580.f * 0.075f * 8.f * 1000.f};
   Image<std::uint16_t> filled;
-  Image<std::uint8_t> cls, mc, md, ahead, mask, trimap;
+  Image<std::uint8_t> cls, mc, md, ahead, deviation, mask, trimap;
   // The depth-gated colour shadow test reads the NMD classes: all valid while learning.
   const Image<std::uint8_t> all_valid = Image<std::uint8_t>(kW, kH, std::uint8_t(0)).to(d);
   for (int t = 0; t < 30; ++t) {  // learn a background first
@@ -70,12 +70,12 @@ void stage(benchmark::State& state, Device d, int which) {
     bg.process(f.color, f.depth, disp, mc, md, &all_valid, &ahead);
   }
   pre.process(&a, b, &c, g, filled, cls);
-  bg.process(b.color, filled, disp, mc, md, &cls, &ahead);
+  bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
   synchronize(d);
   for (auto _ : state) {
     if (which == 0) pre.process(&a, b, &c, g, filled, cls);
-    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead);
-    if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls});
+    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
+    if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls, &deviation});
     synchronize(d);
   }
 }

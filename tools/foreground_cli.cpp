@@ -29,6 +29,10 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
   app.add_option("--dilate-iterations", fo.trimap.dilate_iterations, "trimap: 5x5-diamond dilations (thesis: 2)");
+  app.add_option("--detail-margin", fo.trimap.detail_margin,
+                 "trimap detail band: thin colour-deviation lines within this L1 distance of the band become unknown (0: off, the thesis' trimap)");
+  app.add_option("--detail-contrast", fo.trimap.detail_contrast,
+                 "trimap detail band: levels by which a line's colour deviation exceeds the pixels 2 px to either side");
   auto& cs = fo.background.color_shadow;
   app.add_flag("--color-shadow,!--no-color-shadow", cs.enabled,
                "colour mask: cast-shadow test (darker than the background, same chromaticity); "
@@ -56,6 +60,8 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},
+          {"detail_margin", fo.trimap.detail_margin},
+          {"detail_contrast", fo.trimap.detail_contrast},
           {"color_shadow", cs.enabled},
           {"color_shadow_gate", cs.depth_gate},
           {"color_shadow_beta_lo", cs.beta_lo}};

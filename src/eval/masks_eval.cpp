@@ -54,7 +54,8 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
       Image<std::uint8_t> m, t;
       extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t,
                        {dev_result.mask_ahead.empty() ? nullptr : &dev_result.mask_ahead,
-                        &dev_result.nmd_class});
+                        &dev_result.nmd_class,
+                        dev_result.color_deviation.empty() ? nullptr : &dev_result.color_deviation});
       fused[options.fusions[i + 1]].add(m.to(Device::CPU), gt->alpha);
       trimaps[options.fusions[i + 1]].add(t.to(Device::CPU), gt->alpha);
     }

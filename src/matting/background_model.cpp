@@ -93,7 +93,8 @@ void BackgroundModel::process_color(const Image<Rgb8>& color, Image<std::uint8_t
 void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                               DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
                               Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class,
-                              Image<std::uint8_t>* mask_ahead) {
+                              Image<std::uint8_t>* mask_ahead,
+                              Image<std::uint8_t>* color_deviation) {
   if (color.width() != depth.width() || color.height() != depth.height() ||
       color.device() != depth.device())
     throw std::invalid_argument("BackgroundModel: colour and depth differ in size or device");
@@ -126,6 +127,11 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
     mask_ahead->resize(depth.width(), depth.height(), d);
     depth_ahead_mask(depth.view(), depth_model_.cview(), nmd_class->cview(), mask_ahead->view(),
                      DepthAheadParams{opt_.depth.nmixtures, opt_.depth_ahead_steps}, to_disp, d);
+  }
+  if (color_deviation) {
+    color_deviation->resize(color.width(), color.height(), d);
+    t3d::color_deviation(color.view(), color_model_.cview(), color_deviation->view(),
+                         opt_.color.nmixtures, d);
   }
   ++frames_;
 }

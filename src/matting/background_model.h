@@ -69,10 +69,13 @@ class BackgroundModel : public FrameStage {
   // masks (resized on `device`). to_disp converts raw depth to disparity units. nmd_class (the
   // preprocessing's classes of `depth`) is needed by the depth-gated colour shadow test and by
   // mask_ahead, which (when given) receives the depth-ahead mask (depth_ahead_steps).
+  // color_deviation (when given) receives max_c |colour - top Gaussian's mean| in levels, for the
+  // trimap's detail band (kernels ColorDeviation).
   void process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
                Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class = nullptr,
-               Image<std::uint8_t>* mask_ahead = nullptr);
+               Image<std::uint8_t>* mask_ahead = nullptr,
+               Image<std::uint8_t>* color_deviation = nullptr);
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

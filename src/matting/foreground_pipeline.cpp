@@ -54,6 +54,7 @@ ForegroundResult ForegroundResult::to(Device d) const {
   r.mask_color = mask_color.to(d);
   r.mask_depth = mask_depth.to(d);
   r.mask_ahead = mask_ahead.to(d);
+  r.color_deviation = color_deviation.to(d);
   r.mask = mask.to(d);
   r.trimap = trimap.to(d);
   r.depth_filled = depth_filled.to(d);
@@ -96,14 +97,15 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks
   // runs the other modes on this result too).
   Image<std::uint8_t>* ahead = opt_.trimap.color_rescue ? &r.mask_ahead : nullptr;
+  Image<std::uint8_t>* deviation = opt_.trimap.detail_margin > 0 ? &r.color_deviation : nullptr;
   {
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
-                        &r.nmd_class, ahead);
+                        &r.nmd_class, ahead, deviation);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
-    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {ahead, &r.nmd_class});
+    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {ahead, &r.nmd_class, deviation});
   }
   if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;

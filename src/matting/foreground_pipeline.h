@@ -32,6 +32,7 @@ struct ForegroundResult {
   bool background_frame = false;  // one of the background-learning frames
   Image<std::uint8_t> mask_color, mask_depth, mask, trimap;  // 0/255; trimap 0/128/255
   Image<std::uint8_t> mask_ahead;  // 0/255 depth ahead of the background; empty without the colour rescue
+  Image<std::uint8_t> color_deviation;  // levels from the colour model; empty without the detail band
   Image<std::uint16_t> depth_filled;                          // raw units, NMD filled
   Image<std::uint8_t> nmd_class;                              // NmdClass per pixel
   Image<Rgb8> color;  // the input colour, with ForegroundOptions::keep_color (else empty)

@@ -46,6 +46,9 @@ void TrimapOptions::validate() const {
   if (diamond_radius < 1 || diamond_radius > 8) throw UsageError("trimap: diamond_radius must be in 1..8");
   if (erode_iterations < 0 || erode_iterations > 16 || dilate_iterations < 0 || dilate_iterations > 16)
     throw UsageError("trimap: iterations must be in 0..16");
+  if (detail_margin < 0 || detail_margin > 16) throw UsageError("trimap: detail_margin must be in 0..16");
+  if (detail_contrast < 0 || detail_contrast > 255)
+    throw UsageError("trimap: detail_contrast must be in 0..255");
 }
 
 TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
@@ -70,14 +73,15 @@ void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& 
 
 void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
                               const Image<std::uint8_t>& mask_depth, Image<std::uint8_t>& mask,
-                              Image<std::uint8_t>& trimap, DepthEvidence evidence) {
+                              Image<std::uint8_t>& trimap, TrimapEvidence evidence) {
   const Device d = mask_color.device();
   if (mask_depth.device() != d || mask_depth.width() != mask_color.width() ||
       mask_depth.height() != mask_color.height())
     throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
-  for (const Image<std::uint8_t>* e : {evidence.ahead, evidence.nmd_class})
+  for (const Image<std::uint8_t>* e : {evidence.ahead, evidence.nmd_class, evidence.color_deviation})
     if (e && (e->device() != d || e->width() != mask_color.width() || e->height() != mask_color.height()))
-      throw std::invalid_argument("TrimapGenerator: depth-ahead mask or NMD classes differ from the masks");
+      throw std::invalid_argument(
+          "TrimapGenerator: depth-ahead mask, NMD classes or colour deviation differ from the masks");
   const int w = mask_color.width(), h = mask_color.height();
   boundary_.resize(w, h, d);
   mask.resize(w, h, d);
@@ -105,7 +109,14 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
              rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
   morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
   morph(mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
-  trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
+  if (opt_.detail_margin > 0 && evidence.color_deviation) {
+    coarse_.resize(w, h, d);
+    trimap_from_morph(eroded_.view(), dilated_.view(), coarse_.view(), d);
+    trimap_detail_band(coarse_.cview(), evidence.color_deviation->cview(), trimap.view(),
+                       DetailBandParams{opt_.detail_contrast, opt_.detail_margin}, d);
+  } else {
+    trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
+  }
 }
 
 }  // namespace t3d::matting

@@ -33,17 +33,27 @@ struct TrimapOptions {
   bool color_rescue = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
+  // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background
+  // pixels on thin lines (<= 3 px) whose colour deviates from the background model by more than
+  // detail_contrast levels above the pixels 2 px to either side, within detail_margin (L1) of the
+  // unknown band, become unknown: hair-strand tips, which neither mask detects. Needs the colour
+  // deviation (TrimapEvidence); detail_margin 0 = off, the thesis' trimap.
+  int detail_margin = 6;             // [0, 16]
+  int detail_contrast = 6;           // [0, 255]
   void validate() const;             // throws UsageError
 };
 
-// What the fusion's extensions read besides the masks (same size and device; may be absent).
-struct DepthEvidence {
+// What the fusion's extensions and the detail band read besides the masks (same size and
+// device; may be absent).
+struct TrimapEvidence {
   // BackgroundModel's depth-ahead mask for the colour rescue; absent: no pixel counts as
   // ahead (the rescue adds nothing).
   const Image<std::uint8_t>* ahead = nullptr;
   // The preprocessing's NMD classes; the depth interior keeps measured pixels only. Absent:
   // every depth-mask pixel counts as measured.
   const Image<std::uint8_t>* nmd_class = nullptr;
+  // BackgroundModel's colour deviation for the detail band; absent: no detail band.
+  const Image<std::uint8_t>* color_deviation = nullptr;
 };
 
 class TrimapGenerator {
@@ -52,7 +62,7 @@ class TrimapGenerator {
   const TrimapOptions& options() const { return opt_; }
   // Masks on one device; writes the fused mask and the trimap (resized on that device).
   void process(const Image<std::uint8_t>& mask_color, const Image<std::uint8_t>& mask_depth,
-               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap, DepthEvidence evidence = {});
+               Image<std::uint8_t>& mask, Image<std::uint8_t>& trimap, TrimapEvidence evidence = {});
   // The depth-mask boundary map of the last call (adaptive fusion only).
   const Image<std::uint8_t>& boundary() const { return boundary_; }
 
@@ -62,7 +72,7 @@ class TrimapGenerator {
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_;
+  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_, coarse_;
 };
 
 }  // namespace t3d::matting

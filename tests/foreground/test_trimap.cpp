@@ -331,6 +331,99 @@ TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
   }
 }
 
+namespace {
+// The detail band's definition (TrimapDetailBand), written out again: a known-background pixel
+// becomes unknown when its deviation exceeds both pixels 2 px away in one of the four directions
+// by more than `contrast` (clamped coordinates) and an unknown pixel of the input lies within L1
+// distance `margin`.
+Image<std::uint8_t> detail_band_reference(const Image<std::uint8_t>& t, const Image<std::uint8_t>& dev,
+                                          int contrast, int margin) {
+  const int w = t.width(), h = t.height();
+  auto at = [&](int x, int y) { return int(dev(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1))); };
+  Image<std::uint8_t> out = t.clone();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (t(x, y) != 0) continue;
+      bool thin = false;
+      for (auto [ux, uy] : {std::pair{2, 0}, std::pair{0, 2}, std::pair{2, 2}, std::pair{2, -2}})
+        thin = thin || at(x, y) - std::max(at(x - ux, y - uy), at(x + ux, y + uy)) > contrast;
+      bool near = false;
+      for (int yy = 0; yy < h; ++yy)
+        for (int xx = 0; xx < w; ++xx)
+          near = near || (t(xx, yy) == 128 && std::abs(xx - x) + std::abs(yy - y) <= margin);
+      if (thin && near) out(x, y) = 128;
+    }
+  return out;
+}
+}  // namespace
+
+TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
+  // A person (rectangle, both masks) on a wall whose colour deviation holds: a 1-px strand
+  // leaving the silhouette to the right (deviation 40), a 4-px-wide bar, a 12x12 blob (a cast
+  // shadow), a smooth ramp (dimming) and a faint strand (deviation 5). Only the strand's pixels
+  // within 6 px (L1) of the unknown band become unknown.
+  const int W = 90, H = 70;
+  const auto m = rect(W, H, 20, 15, 45, 55);  // band: L1 <= 4 around the silhouette
+  Image<std::uint8_t> dev(W, H, std::uint8_t(0));
+  for (int x = 46; x < 70; ++x) dev(x, 25) = 40;                                   // strand
+  for (int y = 30; y < 34; ++y) for (int x = 46; x < 70; ++x) dev(x, y) = 40;     // 4-px bar
+  for (int y = 40; y < 52; ++y) for (int x = 48; x < 60; ++x) dev(x, y) = 40;     // blob
+  for (int y = 56; y < 66; ++y) for (int x = 0; x < W; ++x) dev(x, y) = std::uint8_t(x);  // ramp
+  for (int x = 46; x < 70; ++x) dev(x, 20) = 5;                                    // faint strand
+  const auto dm = on_device(m), ddev = on_device(dev);
+  TrimapOptions o;
+  TrimapGenerator with(o);
+  o.detail_margin = 0;
+  TrimapGenerator without(o);
+  Image<std::uint8_t> mask, t_on, t_off;
+  with.process(dm, dm, mask, t_on, {nullptr, nullptr, &ddev});
+  without.process(dm, dm, mask, t_off, {nullptr, nullptr, &ddev});
+  const auto on = t_on.to(Device::CPU), off = t_off.to(Device::CPU);
+  int added = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const bool strand = y == 25 && x >= 46 && off(x, y) == 0 && l1_to(m, x, y, true) <= 4 + 6;
+      ASSERT_EQ(on(x, y), strand ? 128 : off(x, y)) << x << "," << y;
+      added += strand;
+    }
+  EXPECT_EQ(added, 6);  // x = 50..55: 5..10 px from the silhouette, the band reaches 4
+  // Without the deviation the detail band is off.
+  Image<std::uint8_t> t_none;
+  with.process(dm, dm, mask, t_none, {});
+  const auto none = t_none.to(Device::CPU);
+  for (std::size_t i = 0; i < none.size(); ++i) ASSERT_EQ(none.data()[i], off.data()[i]);
+}
+
+TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
+  std::mt19937 rng(5);
+  std::bernoulli_distribution on(0.5);
+  const int W = 41, H = 33;
+  Image<std::uint8_t> m(W, H, std::uint8_t(0)), dev(W, H, Device::CPU);
+  for (int y = 8; y < 25; ++y)
+    for (int x = 8; x < 30; ++x) m(x, y) = on(rng) || (x > 12 && x < 24 && y > 11 && y < 21) ? 255 : 0;
+  for (std::size_t i = 0; i < dev.size(); ++i) dev.data()[i] = std::uint8_t(rng() % 40);
+  const auto dm = on_device(m), ddev = on_device(dev);
+  for (auto [contrast, margin] : {std::pair{6, 6}, std::pair{0, 3}, std::pair{20, 16}}) {
+    TrimapOptions o;
+    o.detail_contrast = contrast;
+    o.detail_margin = margin;
+    TrimapGenerator gen(o);
+    o.detail_margin = 0;
+    TrimapGenerator plain(o);
+    Image<std::uint8_t> mask, t, t0;
+    gen.process(dm, dm, mask, t, {nullptr, nullptr, &ddev});
+    plain.process(dm, dm, mask, t0, {nullptr, nullptr, &ddev});
+    const auto h0 = t0.to(Device::CPU), ht = t.to(Device::CPU);
+    const auto ref = detail_band_reference(h0, dev, contrast, margin);
+    int added = 0;
+    for (std::size_t i = 0; i < ht.size(); ++i) {
+      ASSERT_EQ(ht.data()[i], ref.data()[i]) << "contrast " << contrast << " margin " << margin << " at " << i;
+      added += ht.data()[i] != h0.data()[i];
+    }
+    EXPECT_GT(added, 0) << "contrast " << contrast;  // the case is not vacuous
+  }
+}
+
 TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
   std::mt19937 rng(9);
   std::bernoulli_distribution on(0.4);
@@ -344,7 +437,11 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     ahead.data()[i] = on(rng) ? 255 : 0;
     nmd.data()[i] = std::uint8_t(rng() % 3);
   }
-  const auto dahead = on_device(ahead), dnmd = on_device(nmd);
+  // Colour deviation with thin lines and random levels, so the detail band adds pixels.
+  Image<std::uint8_t> dev_img(83, 61, Device::CPU);
+  for (int y = 0; y < 61; ++y)
+    for (int x = 0; x < 83; ++x) dev_img(x, y) = x % 9 == 0 ? 60 : std::uint8_t(rng() % 12);
+  const auto dahead = on_device(ahead), dnmd = on_device(nmd), ddev = on_device(dev_img);
   struct Mode {
     Fusion f;
     BoundaryKernel kernel;
@@ -365,8 +462,8 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     o.depth_interior_radius = interior;
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
-    ref.process(c, d, rm, rt, {&ahead, &nmd});
-    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd});
+    ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img});
+    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd, &ddev});
     const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
     const auto hb = dev.boundary().to(Device::CPU);
     for (std::size_t i = 0; i < c.size(); ++i) {

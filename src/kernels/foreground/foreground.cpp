@@ -69,6 +69,15 @@ void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gaus
   T3D_DISPATCH(device, depth_ahead_mask, depth, model, nmd_class, ahead, p, to_disp);
 }
 
+void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                     ImageView<std::uint8_t> deviation, int nmixtures, Device device) {
+  same_size(color, deviation, "color_deviation");
+  if (nmixtures < 1 || nmixtures > kMaxMixtures || model.width != color.width * nmixtures ||
+      model.height != color.height)
+    throw std::invalid_argument("color_deviation: model size");
+  T3D_DISPATCH(device, color_deviation, color, model, deviation, nmixtures);
+}
+
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
                        ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device) {
@@ -136,6 +145,15 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   same_size(eroded, trimap, "trimap_from_morph");
   same_size(dilated, trimap, "trimap_from_morph");
   T3D_DISPATCH(device, trimap_from_morph, eroded, dilated, trimap);
+}
+
+void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
+                        ImageView<std::uint8_t> out, const DetailBandParams& p, Device device) {
+  same_size(in, out, "trimap_detail_band");
+  same_size(deviation, out, "trimap_detail_band (deviation)");
+  if (in.data == out.data) throw std::invalid_argument("trimap_detail_band: in and out alias");
+  if (p.margin < 0 || p.contrast < 0) throw std::invalid_argument("trimap_detail_band: negative parameter");
+  T3D_DISPATCH(device, trimap_detail_band, in, deviation, out, p);
 }
 
 }  // namespace t3d

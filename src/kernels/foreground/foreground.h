@@ -31,6 +31,11 @@ void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gaus
                       ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> ahead,
                       const DepthAheadParams& p, DepthToDisparity to_disp, Device device);
 
+// Optional (not in the thesis): deviation = max over channels of |colour - mean of the colour
+// model's top Gaussian|, 8-bit levels (ColorDeviation). model as for gmm_rgb_update, after it.
+void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                     ImageView<std::uint8_t> deviation, int nmixtures, Device device);
+
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
 // joint bilateral. prev/next (and their colour) may be empty views (first/last frame).
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
@@ -56,6 +61,9 @@ void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out
                    bool dilate, Device device);
 void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
                        ImageView<std::uint8_t> trimap, Device device);
+// Optional (not in the thesis): in -> out with the detail band (TrimapDetailBand); in != out.
+void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
+                        ImageView<std::uint8_t> out, const DetailBandParams& p, Device device);
 
 #define T3D_FOREGROUND_BACKEND_DECLS                                                           \
   void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
@@ -68,6 +76,8 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   void depth_ahead_mask(ImageView<const std::uint16_t>, ImageView<const Gauss1>,               \
                         ImageView<const std::uint8_t>, ImageView<std::uint8_t>,                \
                         const DepthAheadParams&, DepthToDisparity);                            \
+  void color_deviation(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<std::uint8_t>, \
+                       int);                                                                   \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
                          ImageView<std::uint8_t>, const ShadowParams&);                        \
@@ -82,7 +92,9 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
                      ImageView<std::uint8_t>);                                                 \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \
   void trimap_from_morph(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,         \
-                         ImageView<std::uint8_t>);
+                         ImageView<std::uint8_t>);                                             \
+  void trimap_detail_band(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,        \
+                          ImageView<std::uint8_t>, const DetailBandParams&);
 
 namespace cpu {
 T3D_FOREGROUND_BACKEND_DECLS

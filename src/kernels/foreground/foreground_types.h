@@ -70,6 +70,13 @@ struct DepthAheadParams {
   float min_steps;  // > 0
 };
 
+// Trimap detail band (ours, mask_impl.h TrimapDetailBand): known-background pixels on thin
+// structures that deviate from the colour background model, near the unknown band, become unknown.
+struct DetailBandParams {
+  int contrast;  // levels: the deviation exceeds both pixels 2 px away along a line by more (6)
+  int margin;    // an unknown pixel lies within this L1 distance (6)
+};
+
 // NMD classes written by the preprocessing kernels (nmd_class image).
 enum NmdClass : std::uint8_t { kClassValid = 0, kClassShadow = 1, kClassNoise = 2 };
 

@@ -28,5 +28,11 @@ void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gaus
                        kernels::DepthAheadMask{depth, model, nmd_class, ahead, p, to_disp});
 }
 
+void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                     ImageView<std::uint8_t> deviation, int nmixtures) {
+  parallel_for_2d_cpu(color.width, color.height,
+                       kernels::ColorDeviation{color, model, deviation, nmixtures});
+}
+
 }  // namespace cpu
 }  // namespace t3d

@@ -213,6 +213,32 @@ struct ColorShadowSuppress {
   }
 };
 
+// Colour deviation from the background (ours, for the trimap's detail band, DetailBandParams):
+// the largest per-channel |I - mu| in 8-bit levels (truncated, at most 255) against the mean mu of
+// the top-ranked Gaussian, after GmmRgbUpdate; 0 where that Gaussian has no weight yet. Only
+// -, a sign flip and a conversion: exact CPU/CUDA parity. Loop range: every pixel; no neighbours.
+struct ColorDeviation {
+  ImageView<const Rgb8> color;
+  ImageView<const GaussRgb> model;
+  ImageView<std::uint8_t> deviation;
+  int nmixtures;
+
+  T3D_HD void operator()(int x, int y) const {
+    const GaussRgb& g = model.row(y)[x * nmixtures];
+    float m = 0.f;
+    if (g.weight > 0.f) {
+      const Rgb8 c = color(x, y);
+      const float I[3] = {float(c.r), float(c.g), float(c.b)};
+      for (int ch = 0; ch < 3; ++ch) {
+        const float d = I[ch] - g.mean[ch];
+        const float ad = d < 0.f ? -d : d;
+        m = ad > m ? ad : m;
+      }
+    }
+    deviation(x, y) = std::uint8_t(m >= 255.f ? 255 : int(m));
+  }
+};
+
 // Depth ahead of the background (DepthAheadParams): 255 where the pixel's depth is measured
 // (nmd class valid) and its disparity exceeds the top-ranked Gaussian's mean by min_steps, else
 // 0. Runs after GmmDepthUpdate on the updated model. One division and one subtraction, as in

@@ -28,5 +28,10 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
   parallel_for_2d_cuda(trimap.width, trimap.height, kernels::TrimapFromMorph{eroded, dilated, trimap});
 }
 
+void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
+                        ImageView<std::uint8_t> out, const DetailBandParams& p) {
+  parallel_for_2d_cuda(out.width, out.height, kernels::TrimapDetailBand{in, deviation, out, p});
+}
+
 }  // namespace cuda
 }  // namespace t3d

@@ -161,5 +161,54 @@ struct TrimapFromMorph {
   }
 };
 
+// Detail band (ours; DetailBandParams): a known-background pixel of the trimap becomes unknown
+// when it lies on a thin structure that differs from the background model and is close to the
+// unknown band. Thin: in one of the four directions u, its colour deviation (ColorDeviation)
+// exceeds that of both pixels 2 px away, at x - 2u and x + 2u, by more than p.contrast levels,
+// i.e. a line at most 3 px wide (hair strands, whose tips neither mask detects: their depth is
+// the wall's and the colour shadow test takes a dark strand over a light wall for a shadow).
+// Cast shadows, dimming and lighting change the deviation smoothly, so their inside never
+// qualifies, and their rim is a step, not a line. Close: an unknown pixel of the input trimap lies
+// within the diamond |dx| + |dy| <= p.margin. Reads `in`, writes `out` (no chaining through new
+// unknowns, so the result does not depend on the order of the pixels). Clamped borders.
+struct TrimapDetailBand {
+  ImageView<const std::uint8_t> in, deviation;
+  ImageView<std::uint8_t> out;
+  DetailBandParams p;
+
+  T3D_HD int dev_at(int x, int y) const {
+    return deviation(clampi(x, 0, deviation.width - 1), clampi(y, 0, deviation.height - 1));
+  }
+
+  T3D_HD void operator()(int x, int y) const {
+    const std::uint8_t t = in(x, y);
+    out(x, y) = t;
+    if (t != 0) return;
+    const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+    const int v = dev_at(x, y);
+    bool thin = false;
+    for (int i = 0; i < 4 && !thin; ++i) {
+      const int ux = 2 * dirs[i][0], uy = 2 * dirs[i][1];
+      const int a = dev_at(x - ux, y - uy), b = dev_at(x + ux, y + uy);
+      thin = v - (a > b ? a : b) > p.contrast;
+    }
+    if (!thin) return;
+    const int r = p.margin;
+    for (int dy = -r; dy <= r; ++dy) {
+      const int yy = y + dy;
+      if (yy < 0 || yy >= in.height) continue;
+      const int ady = dy < 0 ? -dy : dy;
+      for (int dx = -(r - ady); dx <= r - ady; ++dx) {
+        const int xx = x + dx;
+        if (xx < 0 || xx >= in.width) continue;
+        if (in(xx, yy) == 128) {
+          out(x, y) = 128;
+          return;
+        }
+      }
+    }
+  }
+};
+
 }  // namespace kernels
 }  // namespace t3d
