@@ -33,6 +33,9 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                  "trimap detail band: thin colour-deviation lines within this L1 distance of the band become unknown (0: off, the thesis' trimap)");
   app.add_option("--detail-contrast", fo.trimap.detail_contrast,
                  "trimap detail band: levels by which a line's colour deviation exceeds the pixels 2 px to either side");
+  app.add_option("--gap-contrast", fo.trimap.gap_contrast,
+                 "trimap detail band: levels by which a gap line's colour deviation lies below the pixels 2-4 px to either side (0: no gaps)");
+  app.add_option("--gap-grow", fo.trimap.gap_grow, "trimap detail band: gap lines grown by the diamond of this radius");
   auto& cs = fo.background.color_shadow;
   app.add_flag("--color-shadow,!--no-color-shadow", cs.enabled,
                "colour mask: cast-shadow test (darker than the background, same chromaticity); "
@@ -62,6 +65,8 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"dilate_iterations", fo.trimap.dilate_iterations},
           {"detail_margin", fo.trimap.detail_margin},
           {"detail_contrast", fo.trimap.detail_contrast},
+          {"gap_contrast", fo.trimap.gap_contrast},
+          {"gap_grow", fo.trimap.gap_grow},
           {"color_shadow", cs.enabled},
           {"color_shadow_gate", cs.depth_gate},
           {"color_shadow_beta_lo", cs.beta_lo}};

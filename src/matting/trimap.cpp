@@ -1,5 +1,7 @@
 #include "matting/trimap.h"
 
+#include <utility>
+
 #include "core/errors.h"
 #include "kernels/foreground/foreground.h"
 
@@ -49,6 +51,8 @@ void TrimapOptions::validate() const {
   if (detail_margin < 0 || detail_margin > 16) throw UsageError("trimap: detail_margin must be in 0..16");
   if (detail_contrast < 0 || detail_contrast > 255)
     throw UsageError("trimap: detail_contrast must be in 0..255");
+  if (gap_contrast < 0 || gap_contrast > 255) throw UsageError("trimap: gap_contrast must be in 0..255");
+  if (gap_grow < 0 || gap_grow > 8) throw UsageError("trimap: gap_grow must be in 0..8");
 }
 
 TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
@@ -112,8 +116,20 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   if (opt_.detail_margin > 0 && evidence.color_deviation) {
     coarse_.resize(w, h, d);
     trimap_from_morph(eroded_.view(), dilated_.view(), coarse_.view(), d);
-    trimap_detail_band(coarse_.cview(), evidence.color_deviation->cview(), trimap.view(),
-                       DetailBandParams{opt_.detail_contrast, opt_.detail_margin}, d);
+    const bool gaps = opt_.gap_contrast > 0;
+    if (gaps) {
+      gaps_.resize(w, h, d);
+      trimap_gap_lines(coarse_.cview(), evidence.color_deviation->cview(), gaps_.view(),
+                       opt_.gap_contrast, d);
+      if (opt_.gap_grow > 0) {
+        scratch_.resize(w, h, d);
+        morph_diamond(gaps_.cview(), scratch_.view(), opt_.gap_grow, true, d);
+        std::swap(gaps_, scratch_);  // move-swap: no copy
+      }
+    }
+    trimap_detail_band(coarse_.cview(), evidence.color_deviation->cview(),
+                       gaps ? gaps_.cview() : ImageView<const std::uint8_t>{}, trimap.view(),
+                       DetailBandParams{opt_.detail_contrast, opt_.detail_margin, gaps ? 1 : 0}, d);
   } else {
     trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
   }

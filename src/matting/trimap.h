@@ -40,6 +40,12 @@ struct TrimapOptions {
   // deviation (TrimapEvidence); detail_margin 0 = off, the thesis' trimap.
   int detail_margin = 6;             // [0, 16]
   int detail_contrast = 6;           // [0, 255]
+  // With the detail band, gaps too (mask_impl.h TrimapGapLines): known-foreground pixels on lines
+  // <= 7 px wide whose deviation is more than gap_contrast levels below that of the pixels 2-4 px
+  // to either side (background seen between the limbs), grown by the diamond of gap_grow, become
+  // unknown. gap_contrast 0 = no gaps.
+  int gap_contrast = 40;             // [0, 255]
+  int gap_grow = 2;                  // [0, 8]
   void validate() const;             // throws UsageError
 };
 
@@ -72,7 +78,7 @@ class TrimapGenerator {
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_, coarse_;
+  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_, coarse_, gaps_;
 };
 
 }  // namespace t3d::matting

@@ -332,17 +332,32 @@ TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
 }
 
 namespace {
-// The detail band's definition (TrimapDetailBand), written out again: a known-background pixel
-// becomes unknown when its deviation exceeds both pixels 2 px away in one of the four directions
-// by more than `contrast` (clamped coordinates) and an unknown pixel of the input lies within L1
-// distance `margin`.
+// The detail band's definition (TrimapDetailBand, TrimapGapLines), written out again: a
+// known-background pixel becomes unknown when its deviation exceeds both pixels 2 px away in one
+// of the four directions by more than `contrast` (clamped coordinates) and an unknown pixel of
+// the input lies within L1 distance `margin`; a known-foreground pixel when a gap pixel (its
+// deviation more than `gap_contrast` below both pixels 2, 3 or 4 px away in one direction; none
+// with gap_contrast 0) lies within L1 distance `gap_grow`.
 Image<std::uint8_t> detail_band_reference(const Image<std::uint8_t>& t, const Image<std::uint8_t>& dev,
-                                          int contrast, int margin) {
+                                          int contrast, int margin, int gap_contrast, int gap_grow) {
   const int w = t.width(), h = t.height();
   auto at = [&](int x, int y) { return int(dev(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1))); };
+  const std::pair<int, int> dirs[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  Image<std::uint8_t> gap(w, h, std::uint8_t(0));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 2; k <= 4; ++k)
+        for (auto [ux, uy] : dirs)
+          if (gap_contrast > 0 && t(x, y) == 255 &&
+              std::min(at(x - k * ux, y - k * uy), at(x + k * ux, y + k * uy)) - at(x, y) > gap_contrast)
+            gap(x, y) = 1;
   Image<std::uint8_t> out = t.clone();
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
+      if (t(x, y) == 255)
+        for (int yy = 0; yy < h; ++yy)
+          for (int xx = 0; xx < w; ++xx)
+            if (gap(xx, yy) && std::abs(xx - x) + std::abs(yy - y) <= gap_grow) out(x, y) = 128;
       if (t(x, y) != 0) continue;
       bool thin = false;
       for (auto [ux, uy] : {std::pair{2, 0}, std::pair{0, 2}, std::pair{2, 2}, std::pair{2, -2}})
@@ -394,6 +409,43 @@ TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
   for (std::size_t i = 0; i < none.size(); ++i) ASSERT_EQ(none.data()[i], off.data()[i]);
 }
 
+TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
+  // A person (both masks) whose colour deviates from the wall by 100 levels, with background
+  // showing through a 3-px gap between the legs (deviation 0, columns 40-42, rows 40-58) and a
+  // shirt with stripes 6 px wide at 70 levels (rows 18-30): the gap's pixels and those within
+  // 2 px (L1) of them that are known foreground become unknown; the stripes (30 levels below
+  // their sides, under the 40 of the default) do not.
+  const int W = 84, H = 72;
+  const auto m = rect(W, H, 20, 10, 62, 60);
+  Image<std::uint8_t> dev(W, H, std::uint8_t(0));
+  for (int y = 10; y <= 60; ++y)
+    for (int x = 20; x <= 62; ++x) {
+      const bool gap = x >= 40 && x <= 42 && y >= 40 && y <= 58;
+      const bool stripe = y >= 18 && y <= 30 && (x / 6) % 2 == 0;
+      dev(x, y) = gap ? 0 : (stripe ? 70 : 100);
+    }
+  const auto dm = on_device(m), ddev = on_device(dev);
+  TrimapOptions o;
+  TrimapGenerator with(o);
+  o.gap_contrast = 0;
+  TrimapGenerator without(o);
+  Image<std::uint8_t> mask, t_on, t_off;
+  with.process(dm, dm, mask, t_on, {nullptr, nullptr, &ddev});
+  without.process(dm, dm, mask, t_off, {nullptr, nullptr, &ddev});
+  const auto on = t_on.to(Device::CPU), off = t_off.to(Device::CPU);
+  int opened = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      int d = 1 << 20;  // L1 distance to the gap
+      for (int yy = 40; yy <= 58; ++yy)
+        for (int xx = 40; xx <= 42; ++xx) d = std::min(d, std::abs(xx - x) + std::abs(yy - y));
+      const bool want = off(x, y) == 255 && d <= 2;
+      ASSERT_EQ(on(x, y), want ? 128 : off(x, y)) << x << "," << y;
+      opened += want;
+    }
+  EXPECT_GE(opened, 17 * 7);  // rows 40-56 (the band takes the last 4), each 3 + 2 + 2 px wide
+}
+
 TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
   std::mt19937 rng(5);
   std::bernoulli_distribution on(0.5);
@@ -402,11 +454,18 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
   for (int y = 8; y < 25; ++y)
     for (int x = 8; x < 30; ++x) m(x, y) = on(rng) || (x > 12 && x < 24 && y > 11 && y < 21) ? 255 : 0;
   for (std::size_t i = 0; i < dev.size(); ++i) dev.data()[i] = std::uint8_t(rng() % 40);
+  for (int y = 10; y < 22; ++y) dev(18, y) = 0, dev(19, y) = 1;  // a gap line through the blob
   const auto dm = on_device(m), ddev = on_device(dev);
-  for (auto [contrast, margin] : {std::pair{6, 6}, std::pair{0, 3}, std::pair{20, 16}}) {
+  struct Case {
+    int contrast, margin, gap_contrast, gap_grow;
+  };
+  for (auto [contrast, margin, gap_contrast, gap_grow] :
+       {Case{6, 6, 40, 2}, Case{0, 3, 10, 2}, Case{20, 16, 15, 0}, Case{6, 6, 0, 2}}) {
     TrimapOptions o;
     o.detail_contrast = contrast;
     o.detail_margin = margin;
+    o.gap_contrast = gap_contrast;
+    o.gap_grow = gap_grow;
     TrimapGenerator gen(o);
     o.detail_margin = 0;
     TrimapGenerator plain(o);
@@ -414,13 +473,17 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
     gen.process(dm, dm, mask, t, {nullptr, nullptr, &ddev});
     plain.process(dm, dm, mask, t0, {nullptr, nullptr, &ddev});
     const auto h0 = t0.to(Device::CPU), ht = t.to(Device::CPU);
-    const auto ref = detail_band_reference(h0, dev, contrast, margin);
+    const auto ref = detail_band_reference(h0, dev, contrast, margin, gap_contrast, gap_grow);
     int added = 0;
     for (std::size_t i = 0; i < ht.size(); ++i) {
       ASSERT_EQ(ht.data()[i], ref.data()[i]) << "contrast " << contrast << " margin " << margin << " at " << i;
       added += ht.data()[i] != h0.data()[i];
     }
     EXPECT_GT(added, 0) << "contrast " << contrast;  // the case is not vacuous
+    int opened = 0;
+    for (std::size_t i = 0; i < ht.size(); ++i) opened += h0.data()[i] == 255 && ht.data()[i] == 128;
+    if (gap_contrast == 10 || gap_contrast == 15) EXPECT_GT(opened, 0) << "gap contrast " << gap_contrast;
+    if (gap_contrast == 0 || gap_contrast == 40) EXPECT_EQ(opened, 0) << "gap contrast " << gap_contrast;
   }
 }
 

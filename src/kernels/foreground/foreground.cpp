@@ -148,12 +148,21 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
 }
 
 void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
-                        ImageView<std::uint8_t> out, const DetailBandParams& p, Device device) {
+                        ImageView<const std::uint8_t> gaps, ImageView<std::uint8_t> out,
+                        const DetailBandParams& p, Device device) {
   same_size(in, out, "trimap_detail_band");
   same_size(deviation, out, "trimap_detail_band (deviation)");
+  if (p.gaps) same_size(gaps, out, "trimap_detail_band (gaps)");
   if (in.data == out.data) throw std::invalid_argument("trimap_detail_band: in and out alias");
   if (p.margin < 0 || p.contrast < 0) throw std::invalid_argument("trimap_detail_band: negative parameter");
-  T3D_DISPATCH(device, trimap_detail_band, in, deviation, out, p);
+  T3D_DISPATCH(device, trimap_detail_band, in, deviation, gaps, out, p);
+}
+
+void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
+                      ImageView<std::uint8_t> out, int gap_contrast, Device device) {
+  same_size(trimap, out, "trimap_gap_lines");
+  same_size(deviation, out, "trimap_gap_lines (deviation)");
+  T3D_DISPATCH(device, trimap_gap_lines, trimap, deviation, out, gap_contrast);
 }
 
 }  // namespace t3d

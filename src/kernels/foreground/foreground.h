@@ -62,8 +62,13 @@ void morph_diamond(ImageView<const std::uint8_t> in, ImageView<std::uint8_t> out
 void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std::uint8_t> dilated,
                        ImageView<std::uint8_t> trimap, Device device);
 // Optional (not in the thesis): in -> out with the detail band (TrimapDetailBand); in != out.
+// gaps is read with p.gaps (else may be empty).
 void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
-                        ImageView<std::uint8_t> out, const DetailBandParams& p, Device device);
+                        ImageView<const std::uint8_t> gaps, ImageView<std::uint8_t> out,
+                        const DetailBandParams& p, Device device);
+// The gap lines of the known foreground (TrimapGapLines).
+void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
+                      ImageView<std::uint8_t> out, int gap_contrast, Device device);
 
 #define T3D_FOREGROUND_BACKEND_DECLS                                                           \
   void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
@@ -94,7 +99,10 @@ void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::u
   void trimap_from_morph(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,         \
                          ImageView<std::uint8_t>);                                             \
   void trimap_detail_band(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,        \
-                          ImageView<std::uint8_t>, const DetailBandParams&);
+                          ImageView<const std::uint8_t>, ImageView<std::uint8_t>,              \
+                          const DetailBandParams&);                                            \
+  void trimap_gap_lines(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,          \
+                        ImageView<std::uint8_t>, int);
 
 namespace cpu {
 T3D_FOREGROUND_BACKEND_DECLS

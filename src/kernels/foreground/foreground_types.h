@@ -75,6 +75,7 @@ struct DepthAheadParams {
 struct DetailBandParams {
   int contrast;  // levels: the deviation exceeds both pixels 2 px away along a line by more (6)
   int margin;    // an unknown pixel lies within this L1 distance (6)
+  int gaps;      // 1: known-foreground pixels on (grown) gap lines become unknown too
 };
 
 // NMD classes written by the preprocessing kernels (nmd_class image).

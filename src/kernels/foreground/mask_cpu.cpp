@@ -29,8 +29,13 @@ void trimap_from_morph(ImageView<const std::uint8_t> eroded, ImageView<const std
 }
 
 void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> deviation,
-                        ImageView<std::uint8_t> out, const DetailBandParams& p) {
-  parallel_for_2d_cpu(out.width, out.height, kernels::TrimapDetailBand{in, deviation, out, p});
+                        ImageView<const std::uint8_t> gaps, ImageView<std::uint8_t> out,
+                        const DetailBandParams& p) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::TrimapDetailBand{in, deviation, gaps, out, p});
+}
+void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
+                      ImageView<std::uint8_t> out, int gap_contrast) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::TrimapGapLines{trimap, deviation, out, gap_contrast});
 }
 
 }  // namespace cpu

@@ -169,10 +169,13 @@ struct TrimapFromMorph {
 // the wall's and the colour shadow test takes a dark strand over a light wall for a shadow).
 // Cast shadows, dimming and lighting change the deviation smoothly, so their inside never
 // qualifies, and their rim is a step, not a line. Close: an unknown pixel of the input trimap lies
-// within the diamond |dx| + |dy| <= p.margin. Reads `in`, writes `out` (no chaining through new
-// unknowns, so the result does not depend on the order of the pixels). Clamped borders.
+// within the diamond |dx| + |dy| <= p.margin. With p.gaps, a known-foreground pixel becomes
+// unknown where `gaps` (TrimapGapLines, grown by TrimapGenerator) is set. Reads `in`, writes `out`
+// (no chaining through new unknowns, so the result does not depend on the order of the pixels).
+// Clamped borders.
 struct TrimapDetailBand {
   ImageView<const std::uint8_t> in, deviation;
+  ImageView<const std::uint8_t> gaps;  // read with p.gaps
   ImageView<std::uint8_t> out;
   DetailBandParams p;
 
@@ -183,6 +186,7 @@ struct TrimapDetailBand {
   T3D_HD void operator()(int x, int y) const {
     const std::uint8_t t = in(x, y);
     out(x, y) = t;
+    if (t == 255 && p.gaps && gaps(x, y) != 0) out(x, y) = 128;
     if (t != 0) return;
     const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
     const int v = dev_at(x, y);
@@ -207,6 +211,38 @@ struct TrimapDetailBand {
         }
       }
     }
+  }
+};
+
+// Gap lines (ours, for TrimapDetailBand): 255 where a known-foreground pixel of the trimap
+// deviates from the colour background model by more than p.gap_contrast levels less than both
+// pixels k px away along one of the four directions, for some k in 2..4: a line at most 7 px wide
+// that looks more like the background than the person on either side, i.e. background seen
+// through a gap between the limbs or the legs, which both masks fill (the depth sensor does not
+// resolve it, and the fusion takes the depth mask away from a depth boundary). Else 0. Clamped
+// borders.
+struct TrimapGapLines {
+  ImageView<const std::uint8_t> in, deviation;
+  ImageView<std::uint8_t> out;
+  int gap_contrast;
+
+  T3D_HD int dev_at(int x, int y) const {
+    return deviation(clampi(x, 0, deviation.width - 1), clampi(y, 0, deviation.height - 1));
+  }
+
+  T3D_HD void operator()(int x, int y) const {
+    bool gap = false;
+    if (in(x, y) == 255) {
+      const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+      const int v = dev_at(x, y);
+      for (int k = 2; k <= 4 && !gap; ++k)
+        for (int i = 0; i < 4 && !gap; ++i) {
+          const int ux = k * dirs[i][0], uy = k * dirs[i][1];
+          const int a = dev_at(x - ux, y - uy), b = dev_at(x + ux, y + uy);
+          gap = (a < b ? a : b) - v > gap_contrast;
+        }
+    }
+    out(x, y) = gap ? 255 : 0;
   }
 };
 
