@@ -35,6 +35,8 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                  "trimap detail band: levels by which a line's colour deviation exceeds the pixels 2 px to either side");
   app.add_option("--gap-contrast", fo.trimap.gap_contrast,
                  "trimap detail band: levels by which a gap line's colour deviation lies below the pixels 2-4 px to either side (0: no gaps)");
+  app.add_option("--gap-reach", fo.trimap.gap_reach,
+                 "trimap detail band: gap lines up to 2 * reach - 1 px wide (sides looked for 2..reach px away)");
   app.add_option("--gap-grow", fo.trimap.gap_grow, "trimap detail band: gap lines grown by the diamond of this radius");
   auto& cs = fo.background.color_shadow;
   app.add_flag("--color-shadow,!--no-color-shadow", cs.enabled,
@@ -66,6 +68,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"detail_margin", fo.trimap.detail_margin},
           {"detail_contrast", fo.trimap.detail_contrast},
           {"gap_contrast", fo.trimap.gap_contrast},
+          {"gap_reach", fo.trimap.gap_reach},
           {"gap_grow", fo.trimap.gap_grow},
           {"color_shadow", cs.enabled},
           {"color_shadow_gate", cs.depth_gate},

@@ -53,6 +53,7 @@ void TrimapOptions::validate() const {
     throw UsageError("trimap: detail_contrast must be in 0..255");
   if (gap_contrast < 0 || gap_contrast > 255) throw UsageError("trimap: gap_contrast must be in 0..255");
   if (gap_grow < 0 || gap_grow > 8) throw UsageError("trimap: gap_grow must be in 0..8");
+  if (gap_reach < 2 || gap_reach > 16) throw UsageError("trimap: gap_reach must be in 2..16");
 }
 
 TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
@@ -120,7 +121,7 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
     if (gaps) {
       gaps_.resize(w, h, d);
       trimap_gap_lines(coarse_.cview(), evidence.color_deviation->cview(), gaps_.view(),
-                       opt_.gap_contrast, d);
+                       opt_.gap_contrast, opt_.gap_reach, d);
       if (opt_.gap_grow > 0) {
         scratch_.resize(w, h, d);
         morph_diamond(gaps_.cview(), scratch_.view(), opt_.gap_grow, true, d);

@@ -41,10 +41,11 @@ struct TrimapOptions {
   int detail_margin = 6;             // [0, 16]
   int detail_contrast = 6;           // [0, 255]
   // With the detail band, gaps too (mask_impl.h TrimapGapLines): known-foreground pixels on lines
-  // <= 7 px wide whose deviation is more than gap_contrast levels below that of the pixels 2-4 px
-  // to either side (background seen between the limbs), grown by the diamond of gap_grow, become
-  // unknown. gap_contrast 0 = no gaps.
+  // <= 2 gap_reach - 1 px wide whose deviation is more than gap_contrast levels below that of the
+  // pixels 2..gap_reach px to either side (background seen between the limbs or legs), grown by
+  // the diamond of gap_grow, become unknown. gap_contrast 0 = no gaps.
   int gap_contrast = 40;             // [0, 255]
+  int gap_reach = 8;                 // [2, 16] px (at 640x480)
   int gap_grow = 2;                  // [0, 8]
   void validate() const;             // throws UsageError
 };

@@ -336,17 +336,18 @@ namespace {
 // known-background pixel becomes unknown when its deviation exceeds both pixels 2 px away in one
 // of the four directions by more than `contrast` (clamped coordinates) and an unknown pixel of
 // the input lies within L1 distance `margin`; a known-foreground pixel when a gap pixel (its
-// deviation more than `gap_contrast` below both pixels 2, 3 or 4 px away in one direction; none
-// with gap_contrast 0) lies within L1 distance `gap_grow`.
+// deviation more than `gap_contrast` below both pixels k px away in one direction, for some k in
+// 2..gap_reach; none with gap_contrast 0) lies within L1 distance `gap_grow`.
 Image<std::uint8_t> detail_band_reference(const Image<std::uint8_t>& t, const Image<std::uint8_t>& dev,
-                                          int contrast, int margin, int gap_contrast, int gap_grow) {
+                                          int contrast, int margin, int gap_contrast, int gap_reach,
+                                          int gap_grow) {
   const int w = t.width(), h = t.height();
   auto at = [&](int x, int y) { return int(dev(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1))); };
   const std::pair<int, int> dirs[] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
   Image<std::uint8_t> gap(w, h, std::uint8_t(0));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int k = 2; k <= 4; ++k)
+      for (int k = 2; k <= gap_reach; ++k)
         for (auto [ux, uy] : dirs)
           if (gap_contrast > 0 && t(x, y) == 255 &&
               std::min(at(x - k * ux, y - k * uy), at(x + k * ux, y + k * uy)) - at(x, y) > gap_contrast)
@@ -411,16 +412,16 @@ TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
 
 TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
   // A person (both masks) whose colour deviates from the wall by 100 levels, with background
-  // showing through a 3-px gap between the legs (deviation 0, columns 40-42, rows 40-58) and a
-  // shirt with stripes 6 px wide at 70 levels (rows 18-30): the gap's pixels and those within
-  // 2 px (L1) of them that are known foreground become unknown; the stripes (30 levels below
-  // their sides, under the 40 of the default) do not.
+  // showing through a 9-px gap between the legs (deviation 0, columns 38-46, rows 40-58) and a
+  // shirt with stripes 6 px wide at 70 levels (rows 18-30): the gap's known-foreground pixels
+  // become unknown, and some within 2 px (L1) of it; the stripes (30 levels below their sides,
+  // under the 40 of the default) do not.
   const int W = 84, H = 72;
   const auto m = rect(W, H, 20, 10, 62, 60);
   Image<std::uint8_t> dev(W, H, std::uint8_t(0));
   for (int y = 10; y <= 60; ++y)
     for (int x = 20; x <= 62; ++x) {
-      const bool gap = x >= 40 && x <= 42 && y >= 40 && y <= 58;
+      const bool gap = x >= 38 && x <= 46 && y >= 40 && y <= 58;
       const bool stripe = y >= 18 && y <= 30 && (x / 6) % 2 == 0;
       dev(x, y) = gap ? 0 : (stripe ? 70 : 100);
     }
@@ -438,12 +439,27 @@ TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
     for (int x = 0; x < W; ++x) {
       int d = 1 << 20;  // L1 distance to the gap
       for (int yy = 40; yy <= 58; ++yy)
-        for (int xx = 40; xx <= 42; ++xx) d = std::min(d, std::abs(xx - x) + std::abs(yy - y));
-      const bool want = off(x, y) == 255 && d <= 2;
-      ASSERT_EQ(on(x, y), want ? 128 : off(x, y)) << x << "," << y;
-      opened += want;
+        for (int xx = 38; xx <= 46; ++xx) d = std::min(d, std::abs(xx - x) + std::abs(yy - y));
+      // The gap's known pixels open; nothing beyond 2 px of it changes; in between, the pixels
+      // within 2 px of a detected gap pixel (exact rule: the random-input test's reference).
+      if (off(x, y) == 255 && d == 0) ASSERT_EQ(on(x, y), 128) << x << "," << y;
+      if (d > 2) ASSERT_EQ(on(x, y), off(x, y)) << x << "," << y;
+      if (on(x, y) != off(x, y)) ASSERT_EQ(on(x, y), 128) << x << "," << y;
+      opened += on(x, y) != off(x, y);
     }
-  EXPECT_GE(opened, 17 * 7);  // rows 40-56 (the band takes the last 4), each 3 + 2 + 2 px wide
+  EXPECT_GE(opened, 17 * 11);  // rows 40-56 (the band takes the last 4), each 9 + 1 + 1 px wide
+  // A reach of 4 sees lines up to 7 px only: of this gap just the ends (its corners are short
+  // diagonal lines), grown by 2 px; the middle stays known foreground.
+  o.gap_contrast = TrimapOptions{}.gap_contrast;
+  o.gap_reach = 4;
+  TrimapGenerator short_reach(o);
+  Image<std::uint8_t> t_short;
+  short_reach.process(dm, dm, mask, t_short, {nullptr, nullptr, &ddev});
+  const auto sh = t_short.to(Device::CPU);
+  int opened_short = 0;
+  for (std::size_t i = 0; i < sh.size(); ++i) opened_short += sh.data()[i] != off.data()[i];
+  EXPECT_LT(opened_short, opened);
+  for (int y = 46; y <= 52; ++y) EXPECT_EQ(sh(42, y), 255) << y;
 }
 
 TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
@@ -457,14 +473,15 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
   for (int y = 10; y < 22; ++y) dev(18, y) = 0, dev(19, y) = 1;  // a gap line through the blob
   const auto dm = on_device(m), ddev = on_device(dev);
   struct Case {
-    int contrast, margin, gap_contrast, gap_grow;
+    int contrast, margin, gap_contrast, gap_reach, gap_grow;
   };
-  for (auto [contrast, margin, gap_contrast, gap_grow] :
-       {Case{6, 6, 40, 2}, Case{0, 3, 10, 2}, Case{20, 16, 15, 0}, Case{6, 6, 0, 2}}) {
+  for (auto [contrast, margin, gap_contrast, gap_reach, gap_grow] :
+       {Case{6, 6, 40, 8, 2}, Case{0, 3, 10, 4, 2}, Case{20, 16, 15, 2, 0}, Case{6, 6, 0, 8, 2}}) {
     TrimapOptions o;
     o.detail_contrast = contrast;
     o.detail_margin = margin;
     o.gap_contrast = gap_contrast;
+    o.gap_reach = gap_reach;
     o.gap_grow = gap_grow;
     TrimapGenerator gen(o);
     o.detail_margin = 0;
@@ -473,7 +490,7 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
     gen.process(dm, dm, mask, t, {nullptr, nullptr, &ddev});
     plain.process(dm, dm, mask, t0, {nullptr, nullptr, &ddev});
     const auto h0 = t0.to(Device::CPU), ht = t.to(Device::CPU);
-    const auto ref = detail_band_reference(h0, dev, contrast, margin, gap_contrast, gap_grow);
+    const auto ref = detail_band_reference(h0, dev, contrast, margin, gap_contrast, gap_reach, gap_grow);
     int added = 0;
     for (std::size_t i = 0; i < ht.size(); ++i) {
       ASSERT_EQ(ht.data()[i], ref.data()[i]) << "contrast " << contrast << " margin " << margin << " at " << i;

@@ -1,7 +1,9 @@
-// The trimap's detail band (ours, mask_impl.h TrimapDetailBand) against the synthetic ground
-// truth: on actor-1 the hair-strand tips beyond the silhouette are fractional-alpha pixels that
-// both masks call background; with the detail band most of them enter the unknown band, at the
-// cost of few extra unknown pixels, most of which are fractional themselves.
+// The trimap's detail band (ours, mask_impl.h TrimapDetailBand, TrimapGapLines) against the
+// synthetic ground truth of actor-1: hair-strand tips beyond the silhouette are fractional-alpha
+// pixels that both masks call background, and the background seen between the arms and the
+// body is called foreground by both. With the strand rule most of the tips enter the unknown
+// band at the cost of few extra unknown pixels, most of them fractional themselves; the gap rule
+// takes most of the background out of the known foreground.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -12,18 +14,36 @@
 
 using namespace t3d;
 
-TEST(TrimapGroundTruth, DetailBandTakesHairTipsIntoTheUnknownBand) {
+namespace {
+struct TrimapCounts {
+  double fractional = 0, covered = 0, unknown = 0, fg_wrong = 0;  // fg_wrong: known fg, alpha < 0.5
+  void add(const Image<std::uint8_t>& t, const Image<float>& a) {
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const float v = a.data()[k];
+      const bool frac = v > 0.f && v < 1.f, u = t.data()[k] == 128;
+      fractional += frac;
+      covered += frac && u;
+      unknown += u;
+      fg_wrong += t.data()[k] == 255 && v < 0.5f;
+    }
+  }
+  double coverage() const { return covered / fractional; }
+};
+}  // namespace
+
+TEST(TrimapGroundTruth, DetailBandTakesHairTipsAndLimbGapsIntoTheUnknownBand) {
   synth::GenOptions g;
   const int first = 95, last = 110;
   g.frames = last + 2;
   auto gen = synth::make_generator("actor-1", g);
   matting::ForegroundPipeline pipe(gen->info(), matting::ForegroundOptions{});
-  matting::TrimapOptions off;
+  matting::TrimapOptions off, strands;
   off.detail_margin = 0;
-  matting::TrimapGenerator plain(off);
+  strands.gap_contrast = 0;
+  matting::TrimapGenerator plain(off), strands_only(strands);
   std::map<int, Image<float>> alpha;
-  double fractional = 0, covered_on = 0, covered_off = 0, unknown_on = 0, unknown_off = 0,
-         added = 0, added_fractional = 0;
+  TrimapCounts c_off, c_strands, c_default;
+  double added = 0, added_fractional = 0;  // by the strand rule
   for (int i = 0; i <= last + 1; ++i) {
     synth::SynthFrame f;
     gen->render(i, f);
@@ -32,27 +52,29 @@ TEST(TrimapGroundTruth, DetailBandTakesHairTipsIntoTheUnknownBand) {
     auto r = pipe.push(f.frame);
     if (!r || r->index < first || r->index > last) continue;
     ASSERT_FALSE(r->color_deviation.empty());  // the default pipeline computes it
-    Image<std::uint8_t> m, t_off;
-    plain.process(r->mask_color, r->mask_depth, m, t_off, {&r->mask_ahead, &r->nmd_class});
+    const matting::TrimapEvidence e{&r->mask_ahead, &r->nmd_class, &r->color_deviation};
+    Image<std::uint8_t> m, t_off, t_strands;
+    plain.process(r->mask_color, r->mask_depth, m, t_off, e);
+    strands_only.process(r->mask_color, r->mask_depth, m, t_strands, e);
     const Image<float>& a = alpha.at(r->index);
+    c_off.add(t_off, a);
+    c_strands.add(t_strands, a);
+    c_default.add(r->trimap, a);
     for (std::size_t k = 0; k < a.size(); ++k) {
-      const bool frac = a.data()[k] > 0.f && a.data()[k] < 1.f;
-      const bool on = r->trimap.data()[k] == 128, was = t_off.data()[k] == 128;
+      const bool on = t_strands.data()[k] == 128, was = t_off.data()[k] == 128;
       ASSERT_TRUE(on || !was);  // the band only grows
-      fractional += frac;
-      covered_on += frac && on;
-      covered_off += frac && was;
-      unknown_on += on;
-      unknown_off += was;
       added += on && !was;
-      added_fractional += on && !was && frac;
+      added_fractional += on && !was && a.data()[k] > 0.f && a.data()[k] < 1.f;
     }
   }
-  const double cov_on = covered_on / fractional, cov_off = covered_off / fractional;
-  std::cout << "actor-1 frames " << first << "-" << last << ": coverage " << cov_off << " -> " << cov_on
-            << ", unknown pixels +" << 100 * (unknown_on / unknown_off - 1) << " %, "
-            << added_fractional / added << " of the added pixels fractional\n";
-  EXPECT_GT(cov_on, cov_off + 0.02);               // the hair tips (4-5 % of the fractional pixels)
-  EXPECT_LT(unknown_on, 1.05 * unknown_off);       // a thin addition, not a wider band
-  EXPECT_GT(added_fractional, 0.5 * added);        // mostly pixels that need matting
+  std::cout << "actor-1 frames " << first << "-" << last << ": coverage " << c_off.coverage()
+            << " -> strands " << c_strands.coverage() << " -> with gaps (default) " << c_default.coverage()
+            << "; unknown pixels " << c_off.unknown << " / " << c_strands.unknown << " / " << c_default.unknown
+            << "; known fg with alpha < 0.5 " << c_off.fg_wrong << " / " << c_strands.fg_wrong << " / "
+            << c_default.fg_wrong << "; " << added_fractional / added << " of the strand rule's pixels fractional\n";
+  EXPECT_GT(c_strands.coverage(), c_off.coverage() + 0.02);  // the tips: 4-5 % of the fractional pixels
+  EXPECT_LT(c_strands.unknown, 1.05 * c_off.unknown);        // a thin addition, not a wider band
+  EXPECT_GT(added_fractional, 0.5 * added);                  // mostly pixels that need matting
+  EXPECT_LT(c_default.fg_wrong, 0.7 * c_strands.fg_wrong);   // the gaps leave the known foreground
+  EXPECT_GE(c_default.coverage(), c_strands.coverage());
 }

@@ -159,10 +159,11 @@ void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::u
 }
 
 void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
-                      ImageView<std::uint8_t> out, int gap_contrast, Device device) {
+                      ImageView<std::uint8_t> out, int gap_contrast, int reach, Device device) {
   same_size(trimap, out, "trimap_gap_lines");
   same_size(deviation, out, "trimap_gap_lines (deviation)");
-  T3D_DISPATCH(device, trimap_gap_lines, trimap, deviation, out, gap_contrast);
+  if (reach < 2) throw std::invalid_argument("trimap_gap_lines: reach must be >= 2");
+  T3D_DISPATCH(device, trimap_gap_lines, trimap, deviation, out, gap_contrast, reach);
 }
 
 }  // namespace t3d

@@ -68,7 +68,7 @@ void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::u
                         const DetailBandParams& p, Device device);
 // The gap lines of the known foreground (TrimapGapLines).
 void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
-                      ImageView<std::uint8_t> out, int gap_contrast, Device device);
+                      ImageView<std::uint8_t> out, int gap_contrast, int reach, Device device);
 
 #define T3D_FOREGROUND_BACKEND_DECLS                                                           \
   void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
@@ -102,7 +102,7 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                           ImageView<const std::uint8_t>, ImageView<std::uint8_t>,              \
                           const DetailBandParams&);                                            \
   void trimap_gap_lines(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,          \
-                        ImageView<std::uint8_t>, int);
+                        ImageView<std::uint8_t>, int, int);
 
 namespace cpu {
 T3D_FOREGROUND_BACKEND_DECLS

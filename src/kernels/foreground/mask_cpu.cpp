@@ -34,8 +34,8 @@ void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::u
   parallel_for_2d_cpu(out.width, out.height, kernels::TrimapDetailBand{in, deviation, gaps, out, p});
 }
 void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
-                      ImageView<std::uint8_t> out, int gap_contrast) {
-  parallel_for_2d_cpu(out.width, out.height, kernels::TrimapGapLines{trimap, deviation, out, gap_contrast});
+                      ImageView<std::uint8_t> out, int gap_contrast, int reach) {
+  parallel_for_2d_cpu(out.width, out.height, kernels::TrimapGapLines{trimap, deviation, out, gap_contrast, reach});
 }
 
 }  // namespace cpu

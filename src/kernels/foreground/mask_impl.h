@@ -215,8 +215,9 @@ struct TrimapDetailBand {
 };
 
 // Gap lines (ours, for TrimapDetailBand): 255 where a known-foreground pixel of the trimap
-// deviates from the colour background model by more than p.gap_contrast levels less than both
-// pixels k px away along one of the four directions, for some k in 2..4: a line at most 7 px wide
+// deviates from the colour background model by more than gap_contrast levels less than both
+// pixels k px away along one of the four directions, for some k in 2..reach: a line at most
+// 2 reach - 1 px wide (15 with the default reach 8)
 // that looks more like the background than the person on either side, i.e. background seen
 // through a gap between the limbs or the legs, which both masks fill (the depth sensor does not
 // resolve it, and the fusion takes the depth mask away from a depth boundary). Else 0. Clamped
@@ -224,7 +225,7 @@ struct TrimapDetailBand {
 struct TrimapGapLines {
   ImageView<const std::uint8_t> in, deviation;
   ImageView<std::uint8_t> out;
-  int gap_contrast;
+  int gap_contrast, reach;
 
   T3D_HD int dev_at(int x, int y) const {
     return deviation(clampi(x, 0, deviation.width - 1), clampi(y, 0, deviation.height - 1));
@@ -235,7 +236,7 @@ struct TrimapGapLines {
     if (in(x, y) == 255) {
       const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
       const int v = dev_at(x, y);
-      for (int k = 2; k <= 4 && !gap; ++k)
+      for (int k = 2; k <= reach && !gap; ++k)
         for (int i = 0; i < 4 && !gap; ++i) {
           const int ux = k * dirs[i][0], uy = k * dirs[i][1];
           const int a = dev_at(x - ux, y - uy), b = dev_at(x + ux, y + uy);
