@@ -1,7 +1,9 @@
 #pragma once
 // Stage 3 (thesis 4.4.2-4.4.3): fusion of the colour and depth masks (adaptive, or the
 // intersection/union of the ablation in Fig. 4.9), then erosion and dilation with a 5x5 diamond
-// (two iterations each) and the trimap: 255 foreground, 0 background, 128 unknown.
+// (two iterations each) and the trimap: 255 foreground, 0 background, 128 unknown; then (ours)
+// the detail band, which adds thin structures the band misses: hair-strand tips beyond it and
+// background seen through gaps inside it.
 #include <cstdint>
 #include <string>
 
