@@ -371,6 +371,18 @@ Image<std::uint8_t> detail_band_reference(const Image<std::uint8_t>& t, const Im
     }
   return out;
 }
+// The trimaps of mask m (as both masks) with the colour deviation dev under options `on` and
+// `off`, on the test's device, back on the host.
+std::pair<Image<std::uint8_t>, Image<std::uint8_t>> trimaps_on_off(const Image<std::uint8_t>& dm,
+                                                                   const Image<std::uint8_t>& ddev,
+                                                                   const TrimapOptions& on,
+                                                                   const TrimapOptions& off) {
+  TrimapGenerator a(on), b(off);
+  Image<std::uint8_t> mask, t_on, t_off;
+  a.process(dm, dm, mask, t_on, {nullptr, nullptr, &ddev});
+  b.process(dm, dm, mask, t_off, {nullptr, nullptr, &ddev});
+  return {t_on.to(Device::CPU), t_off.to(Device::CPU)};
+}
 }  // namespace
 
 TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
@@ -387,14 +399,9 @@ TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
   for (int y = 56; y < 66; ++y) for (int x = 0; x < W; ++x) dev(x, y) = std::uint8_t(x);  // ramp
   for (int x = 46; x < 70; ++x) dev(x, 20) = 5;                                    // faint strand
   const auto dm = on_device(m), ddev = on_device(dev);
-  TrimapOptions o;
-  TrimapGenerator with(o);
-  o.detail_margin = 0;
-  TrimapGenerator without(o);
-  Image<std::uint8_t> mask, t_on, t_off;
-  with.process(dm, dm, mask, t_on, {nullptr, nullptr, &ddev});
-  without.process(dm, dm, mask, t_off, {nullptr, nullptr, &ddev});
-  const auto on = t_on.to(Device::CPU), off = t_off.to(Device::CPU);
+  TrimapOptions no_detail;
+  no_detail.detail_margin = 0;
+  const auto [on, off] = trimaps_on_off(dm, ddev, TrimapOptions{}, no_detail);
   int added = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -404,7 +411,8 @@ TEST_P(TrimapTest, DetailBandAddsThinDeviatingLinesNearTheBandOnly) {
     }
   EXPECT_EQ(added, 6);  // x = 50..55: 5..10 px from the silhouette, the band reaches 4
   // Without the deviation the detail band is off.
-  Image<std::uint8_t> t_none;
+  TrimapGenerator with{TrimapOptions{}};
+  Image<std::uint8_t> mask, t_none;
   with.process(dm, dm, mask, t_none, {});
   const auto none = t_none.to(Device::CPU);
   for (std::size_t i = 0; i < none.size(); ++i) ASSERT_EQ(none.data()[i], off.data()[i]);
@@ -426,14 +434,9 @@ TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
       dev(x, y) = gap ? 0 : (stripe ? 70 : 100);
     }
   const auto dm = on_device(m), ddev = on_device(dev);
-  TrimapOptions o;
-  TrimapGenerator with(o);
-  o.gap_contrast = 0;
-  TrimapGenerator without(o);
-  Image<std::uint8_t> mask, t_on, t_off;
-  with.process(dm, dm, mask, t_on, {nullptr, nullptr, &ddev});
-  without.process(dm, dm, mask, t_off, {nullptr, nullptr, &ddev});
-  const auto on = t_on.to(Device::CPU), off = t_off.to(Device::CPU);
+  TrimapOptions no_gaps;
+  no_gaps.gap_contrast = 0;
+  const auto [on, off] = trimaps_on_off(dm, ddev, TrimapOptions{}, no_gaps);
   int opened = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -450,12 +453,9 @@ TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
   EXPECT_GE(opened, 17 * 11);  // rows 40-56 (the band takes the last 4), each 9 + 1 + 1 px wide
   // A reach of 4 sees lines up to 7 px only: of this gap just the ends (its corners are short
   // diagonal lines), grown by 2 px; the middle stays known foreground.
-  o.gap_contrast = TrimapOptions{}.gap_contrast;
-  o.gap_reach = 4;
-  TrimapGenerator short_reach(o);
-  Image<std::uint8_t> t_short;
-  short_reach.process(dm, dm, mask, t_short, {nullptr, nullptr, &ddev});
-  const auto sh = t_short.to(Device::CPU);
+  TrimapOptions short_reach;
+  short_reach.gap_reach = 4;
+  const auto sh = trimaps_on_off(dm, ddev, short_reach, no_gaps).first;
   int opened_short = 0;
   for (std::size_t i = 0; i < sh.size(); ++i) opened_short += sh.data()[i] != off.data()[i];
   EXPECT_LT(opened_short, opened);
