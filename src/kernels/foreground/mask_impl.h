@@ -236,11 +236,11 @@ struct TrimapGapLines {
     if (in(x, y) == 255) {
       const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
       const int v = dev_at(x, y);
+      // min(a, b) - v > contrast, with b read only where a passes (most pixels fail on a).
       for (int k = 2; k <= reach && !gap; ++k)
         for (int i = 0; i < 4 && !gap; ++i) {
           const int ux = k * dirs[i][0], uy = k * dirs[i][1];
-          const int a = dev_at(x - ux, y - uy), b = dev_at(x + ux, y + uy);
-          gap = (a < b ? a : b) - v > gap_contrast;
+          gap = dev_at(x - ux, y - uy) - v > gap_contrast && dev_at(x + ux, y + uy) - v > gap_contrast;
         }
     }
     out(x, y) = gap ? 255 : 0;
