@@ -12,8 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "datasets/generator.h"
-#include "matting/foreground_pipeline.h"
+#include "pipeline_gt.h"
 
 using namespace t3d;
 
@@ -35,27 +34,16 @@ struct Counts {
 // pipeline's own masks, on frames [first, last] of `scene` (60 background frames).
 std::vector<Counts> fusion_f(const std::string& scene, int first, int last, Counts& ours,
                              const std::vector<matting::TrimapOptions>& variants) {
-  synth::GenOptions g;
-  g.frames = last + 2;
-  auto gen = synth::make_generator(scene, g);
-  matting::ForegroundPipeline pipe(gen->info(), matting::ForegroundOptions{});
   std::vector<matting::TrimapGenerator> fusions(variants.begin(), variants.end());
   std::vector<Counts> counts(variants.size());
-  std::map<int, Image<float>> alpha;
-  for (int i = 0; i <= last + 1; ++i) {
-    synth::SynthFrame f;
-    gen->render(i, f);
-    f.frame.index = i;
-    if (i >= first && i <= last) alpha[i] = std::move(f.gt.alpha);
-    auto r = pipe.push(f.frame);
-    if (!r || r->index < first || r->index > last) continue;
-    ours.add(r->mask, alpha.at(r->index));
+  test::for_each_result(scene, first, last, [&](const matting::ForegroundResult& r, const Image<float>& alpha) {
+    ours.add(r.mask, alpha);
     for (std::size_t k = 0; k < fusions.size(); ++k) {
       Image<std::uint8_t> m, t;
-      fusions[k].process(r->mask_color, r->mask_depth, m, t, {&r->mask_ahead, &r->nmd_class});
-      counts[k].add(m, alpha.at(r->index));
+      fusions[k].process(r.mask_color, r.mask_depth, m, t, {&r.mask_ahead, &r.nmd_class});
+      counts[k].add(m, alpha);
     }
-  }
+  });
   return counts;
 }
 

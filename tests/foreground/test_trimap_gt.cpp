@@ -7,10 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
-#include <map>
 
-#include "datasets/generator.h"
-#include "matting/foreground_pipeline.h"
+#include "pipeline_gt.h"
 
 using namespace t3d;
 
@@ -32,41 +30,36 @@ struct TrimapCounts {
 }  // namespace
 
 TEST(TrimapGroundTruth, DetailBandTakesHairTipsAndLimbGapsIntoTheUnknownBand) {
-  synth::GenOptions g;
   const int first = 95, last = 110;
-  g.frames = last + 2;
-  auto gen = synth::make_generator("actor-1", g);
-  matting::ForegroundPipeline pipe(gen->info(), matting::ForegroundOptions{});
   matting::TrimapOptions off, strands;
   off.detail_margin = 0;
   strands.gap_contrast = 0;
   matting::TrimapGenerator plain(off), strands_only(strands);
-  std::map<int, Image<float>> alpha;
   TrimapCounts c_off, c_strands, c_default;
   double added = 0, added_fractional = 0;  // by the strand rule
-  for (int i = 0; i <= last + 1; ++i) {
-    synth::SynthFrame f;
-    gen->render(i, f);
-    f.frame.index = i;
-    if (i >= first && i <= last) alpha[i] = std::move(f.gt.alpha);
-    auto r = pipe.push(f.frame);
-    if (!r || r->index < first || r->index > last) continue;
-    ASSERT_FALSE(r->color_deviation.empty());  // the default pipeline computes it
-    const matting::TrimapEvidence e{&r->mask_ahead, &r->nmd_class, &r->color_deviation};
+  bool deviation = true;
+  int shrunk = 0;  // pixels unknown without the strand rule but not with it
+  test::for_each_result("actor-1", first, last, [&](const matting::ForegroundResult& r, const Image<float>& a) {
+    if (r.color_deviation.empty()) {  // the default pipeline computes it
+      deviation = false;
+      return;
+    }
+    const matting::TrimapEvidence e{&r.mask_ahead, &r.nmd_class, &r.color_deviation};
     Image<std::uint8_t> m, t_off, t_strands;
-    plain.process(r->mask_color, r->mask_depth, m, t_off, e);
-    strands_only.process(r->mask_color, r->mask_depth, m, t_strands, e);
-    const Image<float>& a = alpha.at(r->index);
+    plain.process(r.mask_color, r.mask_depth, m, t_off, e);
+    strands_only.process(r.mask_color, r.mask_depth, m, t_strands, e);
     c_off.add(t_off, a);
     c_strands.add(t_strands, a);
-    c_default.add(r->trimap, a);
+    c_default.add(r.trimap, a);
     for (std::size_t k = 0; k < a.size(); ++k) {
       const bool on = t_strands.data()[k] == 128, was = t_off.data()[k] == 128;
-      ASSERT_TRUE(on || !was);  // the band only grows
+      shrunk += was && !on;
       added += on && !was;
       added_fractional += on && !was && a.data()[k] > 0.f && a.data()[k] < 1.f;
     }
-  }
+  });
+  ASSERT_TRUE(deviation);
+  EXPECT_EQ(shrunk, 0);  // the band only grows
   std::cout << "actor-1 frames " << first << "-" << last << ": coverage " << c_off.coverage()
             << " -> strands " << c_strands.coverage() << " -> with gaps (default) " << c_default.coverage()
             << "; unknown pixels " << c_off.unknown << " / " << c_strands.unknown << " / " << c_default.unknown
