@@ -47,6 +47,9 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
   if (debug) {
     debug->noisy_m.resize(W, H, Device::CPU);
     debug->quantized_m.resize(W, H, Device::CPU);
+    debug->label_here.resize(W, H, Device::CPU);
+    debug->jitter_mean_x.resize(W, H, Device::CPU);
+    debug->jitter_sigma.resize(W, H, Device::CPU);
   }
   white_.resize(N);
   tmp_.resize(N);
@@ -163,12 +166,13 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
     for (int x = 0; x < W; ++x) {
       const std::size_t i = std::size_t(y) * W + x;
       int sx = x, sy = y;
+      float mean_x = 0, sl = 0;
       if (band_[i]) {
         const float ci = clamp_value(in.cos_incidence(x, y), 0.f, 1.f);
-        const float sl = P.noise_scale * sigma_lateral(std::min(std::acos(ci), 1.5f));
+        sl = P.noise_scale * sigma_lateral(std::min(std::acos(ci), 1.5f));
+        mean_x = P.misregistration * misregistration_field(seed, x, y);
         const std::uint64_t h = hash_key(seed, fr, i, kStreamLateral);
-        const float ox = P.misregistration * misregistration_field(seed, x, y) +
-                         sl * gaussian(h);
+        const float ox = mean_x + sl * gaussian(h);
         const float oy = sl * gaussian(mix64(h));
         sx = clamp_value(x + int(std::lround(ox)), 0, W - 1);
         sy = clamp_value(y + int(std::lround(oy)), 0, H - 1);
@@ -177,7 +181,9 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
       labels(x, y) = measure_at(sx, sy, noisy, zq);
       if (debug) {
         float n2, q2;
-        measure_at(x, y, n2, q2);
+        debug->label_here(x, y) = measure_at(x, y, n2, q2);
+        debug->jitter_mean_x(x, y) = mean_x;
+        debug->jitter_sigma(x, y) = sl;
         debug->noisy_m(x, y) = n2;
         debug->quantized_m(x, y) = zq;
       }

@@ -33,6 +33,12 @@ float sigma_lateral(float theta);
 struct SensorDebug {
   Image<float> noisy_m;      // depth + correlated noise, before quantization (per pixel)
   Image<float> quantized_m;  // the measured depth in metres (0 = NMD), before uint16 rounding
+  // The lateral jitter's law, for oracles of the labels: a pixel measures its source
+  // (x + round(jitter_mean_x + jitter_sigma * g1), y + round(jitter_sigma * g2)), g1, g2
+  // independent standard normals (both maps 0 outside the edge band: no jitter), and its label
+  // is label_here of that source, the class the pixel itself would get without jitter.
+  Image<std::uint8_t> label_here;
+  Image<float> jitter_mean_x, jitter_sigma;
 };
 
 class Sensor {

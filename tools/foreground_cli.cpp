@@ -11,6 +11,9 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                "shadow test: the rows above and below vote on a run's class (--no-vertical-vote: Yu's)");
   app.add_option("--split-margin-px", fo.preprocess.split_margin_px,
                  "shadow runs: only the rightmost round(width + margin) px are shadow (-1: off)");
+  app.add_option("--background-shadow-min-px", fo.preprocess.background_shadow_min_px,
+                 "shadow test: a run this long or longer that lies within the shadow its occluder "
+                 "casts on the background model's depth is a shadow on the background (0: off, Yu's)");
   app.add_option_function<std::string>(
          "--boundary-kernel",
          [&fo](const std::string& v) {
@@ -34,7 +37,7 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
   app.add_option("--detail-contrast", fo.trimap.detail_contrast,
                  "trimap detail band: levels by which a line's colour deviation exceeds the pixels 2 px to either side");
   app.add_option("--gap-contrast", fo.trimap.gap_contrast,
-                 "trimap detail band: levels by which a gap line's colour deviation lies below the pixels 2-4 px to either side (0: no gaps)");
+                 "trimap detail band: levels by which a gap line's colour deviation lies below the pixels 2 to --gap-reach px to either side (0: no gaps)");
   app.add_option("--gap-reach", fo.trimap.gap_reach,
                  "trimap detail band: gap lines up to 2 * reach - 1 px wide (sides looked for 2..reach px away)");
   app.add_option("--gap-grow", fo.trimap.gap_grow, "trimap detail band: gap lines grown by the diamond of this radius");
@@ -59,6 +62,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
   return {{"edge_search_px", fo.preprocess.edge_search_px},
           {"vertical_vote", fo.preprocess.vertical_vote},
           {"split_margin_px", fo.preprocess.split_margin_px},
+          {"background_shadow_min_px", fo.preprocess.background_shadow_min_px},
           {"boundary_kernel", matting::to_string(fo.trimap.boundary_kernel)},
           {"depth_interior_radius", fo.trimap.depth_interior_radius},
           {"color_rescue", fo.trimap.color_rescue},

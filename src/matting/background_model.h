@@ -80,6 +80,9 @@ class BackgroundModel : public FrameStage {
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 
   int frames_seen() const { return frames_; }
+  // The depth mixture (options().depth.nmixtures Gaussians per pixel, top-ranked first, in
+  // disparity units; empty before the first frame), for the preprocessing's background rule.
+  const Image<Gauss1>& depth_model() const { return depth_model_; }
   // The learning rate the next frame will use.
   float next_learning_rate() const;
   // Host-side parameters of one mixture for a frame with learning rate `rate`.

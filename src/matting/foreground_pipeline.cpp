@@ -92,7 +92,9 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   const Device d = opt_.device;
   {
     StageTimer t(opt_.time_stages, d, times_.preprocess);
-    preprocess_.process(prev, cur, next, geometry_, r.depth_filled, r.nmd_class);
+    // Stage 1's depth model as it stands after frame t-1 (the background rule of the shadow test).
+    const DepthBackground bg{&background_.depth_model(), background_.options().depth.nmixtures, to_disp_};
+    preprocess_.process(prev, cur, next, geometry_, r.depth_filled, r.nmd_class, bg);
   }
   // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks
   // runs the other modes on this result too).

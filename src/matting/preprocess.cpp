@@ -17,6 +17,8 @@ void PreprocessOptions::validate() const {
     throw UsageError("preprocess: edge_search_px must be in 0..8");
   if (split_margin_px < -1 || split_margin_px > 16)
     throw UsageError("preprocess: split_margin_px must be in -1..16");
+  if (background_shadow_min_px < 0 || background_shadow_min_px > 16)
+    throw UsageError("preprocess: background_shadow_min_px must be in 0..16");
   if (!(temporal_sigma > 0.f)) throw UsageError("preprocess: temporal_sigma must be > 0");
   if (bilateral_radius < 0 || bilateral_radius > kMaxBilateralRadius)
     throw UsageError("preprocess: bilateral_radius must be in 0..4");
@@ -53,13 +55,14 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.edge_search_px = opt_.edge_search_px;
   p.vertical_vote = opt_.vertical_vote ? 1 : 0;
   p.split_margin_px = opt_.split_margin_px;
+  p.bg_min_px = opt_.background_shadow_min_px;  // bg_nmixtures, bg_disp_c: process()
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
   return p;
 }
 
 void Preprocessor::process(const Frame* prev, const Frame& cur, const Frame* next,
                            const ShadowGeometry& geometry, Image<std::uint16_t>& filled,
-                           Image<std::uint8_t>& nmd_class) const {
+                           Image<std::uint8_t>& nmd_class, const DepthBackground& background) const {
   const Device d = cur.depth.device();
   if (!opt_.temporal) prev = next = nullptr;
   for (const Frame* f : {prev, &cur, next}) {
@@ -79,8 +82,16 @@ void Preprocessor::process(const Frame* prev, const Frame& cur, const Frame* nex
                                                     next ? next->depth.view() : none};
   const ImageView<const Rgb8> color[3] = {prev ? prev->color.view() : no_color, cur.color.view(),
                                           next ? next->color.view() : no_color};
-  nmd_classify_fill(depth[0], depth[1], depth[2], filled.view(), nmd_class.view(),
-                    shadow_params(geometry), d);
+  ShadowParams sp = shadow_params(geometry);
+  ImageView<const Gauss1> bg{};
+  if (background.model && !background.model->empty()) {
+    if (background.model->device() != d)
+      throw std::invalid_argument("Preprocessor: background depth model on another device");
+    bg = background.model->cview();
+    sp.bg_nmixtures = background.nmixtures;
+    sp.bg_disp_c = background.to_disp.c;
+  }
+  nmd_classify_fill(depth[0], depth[1], depth[2], filled.view(), nmd_class.view(), bg, sp, d);
   nmd_noise_bilateral(depth, color, nmd_class.cview(), filled.view(), tables_, d);
 }
 

@@ -25,6 +25,12 @@ struct PreprocessOptions {
   // Ours: >= 0: of a shadow run only the rightmost round(width + margin) px are shadow, the
   // rest (the occluder's own edge NMD) noise; -1 = off (the whole run has one class).
   int split_margin_px = -1;
+  // Ours: [0, 16] px, 0 = off. With stage 1's depth model (DepthBackground), a run of at least
+  // this many px that Yu's test calls noise is a shadow on the background when it is no longer
+  // than the shadow its left occluder casts on the background's depth (+1 px): the background
+  // seen through a gap that lies wholly in shadow (nmd_impl.h run_class). It takes the
+  // background's depth.
+  int background_shadow_min_px = 3;
   float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
   bool temporal = true;              // false: frame t alone (no latency, no temporal average)
   int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral
@@ -40,6 +46,15 @@ struct ShadowGeometry {
   float depth_scale = 1000.f;  // raw units per metre
 };
 
+// Stage 1's depth mixture for the background rule of the shadow test: the model (nullptr: no
+// rule; on the frames' device), its Gaussians per pixel and its raw-depth-to-disparity constant.
+// The pipeline passes the model as it stands before the current frame's update.
+struct DepthBackground {
+  const Image<Gauss1>* model = nullptr;
+  int nmixtures = 0;
+  DepthToDisparity to_disp{0.f};
+};
+
 class Preprocessor {
  public:
   explicit Preprocessor(PreprocessOptions options = {});
@@ -49,7 +64,7 @@ class Preprocessor {
   // one device; writes filled and nmd_class (resized on that device).
   void process(const Frame* prev, const Frame& cur, const Frame* next,
                const ShadowGeometry& geometry, Image<std::uint16_t>& filled,
-               Image<std::uint8_t>& nmd_class) const;
+               Image<std::uint8_t>& nmd_class, const DepthBackground& background = {}) const;
 
   // The host tables (built once in the constructor).
   const BilateralTables& bilateral_tables() const { return tables_; }

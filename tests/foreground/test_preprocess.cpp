@@ -23,8 +23,12 @@ struct Out {
   Image<std::uint8_t> cls;
 };
 
+// The raw-depth-to-disparity constant of geometry g (Kinect: 1/8 px steps).
+DepthToDisparity disparity(const ShadowGeometry& g) { return {g.fx * g.baseline_m * 8.f * g.depth_scale}; }
+
+// model (nullptr: none): a depth mixture of `nmixtures` Gaussians per pixel, uploaded to d.
 Out run(const Preprocessor& p, const Frame* prev, const Frame& cur, const Frame* next,
-        const ShadowGeometry& g, Device d) {
+        const ShadowGeometry& g, Device d, const Image<Gauss1>* model = nullptr, int nmixtures = 1) {
   auto up = [d](const Frame* f) {
     Frame o;
     if (!f) return o;
@@ -34,7 +38,9 @@ Out run(const Preprocessor& p, const Frame* prev, const Frame& cur, const Frame*
   };
   Frame a = up(prev), b = up(&cur), c = up(next);
   Out o;
-  p.process(prev ? &a : nullptr, b, next ? &c : nullptr, g, o.filled, o.cls);
+  const Image<Gauss1> m = model ? model->to(d) : Image<Gauss1>();
+  const matting::DepthBackground bg{model ? &m : nullptr, nmixtures, disparity(g)};
+  p.process(prev ? &a : nullptr, b, next ? &c : nullptr, g, o.filled, o.cls, bg);
   o.filled = o.filled.to(Device::CPU);
   o.cls = o.cls.to(Device::CPU);
   return o;
@@ -267,6 +273,48 @@ TEST_P(PreprocessTest, NoiseFillIsTheJointBilateralOfThreeFrames) {
     }
 }
 
+// The background rule against the sensor geometry: the wall (3.6 m) seen through a gap between
+// a torso and an arm (both 2.45 m) lies in the torso's shadow over fb (1/2.45 - 1/3.6) = 5.67
+// px, so a gap of up to 6.67 px that measures nothing is that shadow, whatever the arm's depth
+// right of it says (Yu's width from the arm: 0 px). Rows of 8 px, 2 px and a 6 px gap without a
+// background model stay noise.
+TEST_P(PreprocessTest, BackgroundRuleMakesAGapInShadowAShadowOnTheWall) {
+  const ShadowGeometry g{580.f, 0.075f, 1000.f};
+  const int W = 96, H = 32, x0 = 40;
+  const auto near = std::uint16_t(2450), wall = std::uint16_t(3600);
+  ASSERT_NEAR(g.fx * g.baseline_m * (1 / 2.45 - 1 / 3.6), 5.67, 0.01);
+  Frame f;
+  f.color = Image<Rgb8>(W, H, Device::CPU);
+  f.depth = Image<std::uint16_t>(W, H, Device::CPU);
+  Image<Gauss1> model(W, H, Device::CPU);
+  const int gap[4] = {6, 8, 2, 6};  // rows 0-7, 8-15, 16-23, 24-31
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      f.color(x, y) = {90, 90, 90};
+      f.depth(x, y) = x >= x0 && x < x0 + gap[y / 8] ? 0 : near;
+      const bool known = y < 24;  // rows 24-31: no background Gaussian yet (weight 0)
+      model(x, y) = Gauss1{1.f, known ? 1.f : 0.f, known ? disparity(g)(wall) : 0.f, 4.f};
+    }
+  PreprocessOptions opt;
+  opt.vertical_vote = false;  // the scanline rule alone
+  const auto o = run(Preprocessor{opt}, nullptr, f, nullptr, g, device(), &model);
+  for (int y = 0; y < H; ++y) {
+    const bool shadow = y < 8;
+    for (int x = x0; x < x0 + gap[y / 8]; ++x) {
+      ASSERT_EQ(o.cls(x, y), shadow ? kClassShadow : kClassNoise) << x << "," << y;
+      if (shadow) ASSERT_NEAR(o.filled(x, y), wall, 1) << x << "," << y;  // the wall's depth
+    }
+  }
+  // Yu's rule alone: without the model, or with the rule off, the gap is noise.
+  opt.background_shadow_min_px = 0;
+  const auto off = run(Preprocessor{opt}, nullptr, f, nullptr, g, device(), &model);
+  const auto none = run(Preprocessor{}, nullptr, f, nullptr, g, device());
+  for (int x = x0; x < x0 + 6; ++x) {
+    EXPECT_EQ(off.cls(x, 3), kClassNoise);
+    EXPECT_EQ(none.cls(x, 3), kClassNoise);
+  }
+}
+
 TEST_P(PreprocessTest, MatchesTheCpuBackendExactly) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> z(500, 4500), c(0, 255), hole(0, 7), run_len(1, 25);
@@ -287,18 +335,32 @@ TEST_P(PreprocessTest, MatchesTheCpuBackendExactly) {
           for (int k = run_len(rng); k > 0 && x < s.width; --k, ++x) fr.depth(x, y) = 0;
     f.push_back(std::move(fr));
   }
+  // A random depth model of 2 Gaussians per pixel (some without weight) for the background rule.
+  std::uniform_real_distribution<float> disp(10.f, 700.f);
+  Image<Gauss1> model(2 * s.width, s.height, Device::CPU);
+  for (std::size_t i = 0; i < model.size(); ++i)
+    model.data()[i] = Gauss1{1.f, hole(rng) < 6 ? 0.5f : 0.f, disp(rng), 4.f};
   const Preprocessor p;
-  const auto ref = run(p, &f[0], f[1], &f[2], geometry(s), Device::CPU);
-  const auto got = run(p, &f[0], f[1], &f[2], geometry(s), device());
-  int shadows = 0, noise = 0;
-  for (std::size_t i = 0; i < ref.cls.size(); ++i) {
-    ASSERT_EQ(got.cls.data()[i], ref.cls.data()[i]) << i;
-    ASSERT_EQ(got.filled.data()[i], ref.filled.data()[i]) << i;
-    shadows += ref.cls.data()[i] == kClassShadow;
-    noise += ref.cls.data()[i] == kClassNoise;
+  const Image<Gauss1>* models[2] = {nullptr, &model};
+  for (const Image<Gauss1>* m : models) {
+    const auto ref = run(p, &f[0], f[1], &f[2], geometry(s), Device::CPU, m, 2);
+    const auto got = run(p, &f[0], f[1], &f[2], geometry(s), device(), m, 2);
+    int shadows = 0, noise = 0;
+    for (std::size_t i = 0; i < ref.cls.size(); ++i) {
+      ASSERT_EQ(got.cls.data()[i], ref.cls.data()[i]) << i;
+      ASSERT_EQ(got.filled.data()[i], ref.filled.data()[i]) << i;
+      shadows += ref.cls.data()[i] == kClassShadow;
+      noise += ref.cls.data()[i] == kClassNoise;
+    }
+    EXPECT_GT(shadows, 0);
+    EXPECT_GT(noise, 0);
   }
-  EXPECT_GT(shadows, 0);
-  EXPECT_GT(noise, 0);
+  // The rule must have changed some classes, or the second pass tested nothing new.
+  const auto plain = run(p, &f[0], f[1], &f[2], geometry(s), Device::CPU);
+  const auto with_model = run(p, &f[0], f[1], &f[2], geometry(s), Device::CPU, &model, 2);
+  int changed = 0;
+  for (std::size_t i = 0; i < plain.cls.size(); ++i) changed += plain.cls.data()[i] != with_model.cls.data()[i];
+  EXPECT_GT(changed, 0);
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(PreprocessTest);

@@ -80,14 +80,19 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
 
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
-                       ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device) {
+                       ImageView<std::uint8_t> nmd_class, ImageView<const Gauss1> background,
+                       const ShadowParams& p, Device device) {
   same_size(cur, filled, "nmd_classify_fill");
   same_size(cur, nmd_class, "nmd_classify_fill");
   optional_same(prev, cur, "nmd_classify_fill (previous frame)");
   optional_same(next, cur, "nmd_classify_fill (next frame)");
   if (p.fill_pixels < 1 || p.fill_pixels > kMaxFillPixels)
     throw std::invalid_argument("nmd_classify_fill: fill_pixels must be in 1..16");
-  T3D_DISPATCH(device, nmd_classify_fill, prev, cur, next, filled, nmd_class, p);
+  if (!background.empty() &&
+      (p.bg_nmixtures < 1 || p.bg_nmixtures > kMaxMixtures || !(p.bg_disp_c > 0.f) ||
+       background.width != cur.width * p.bg_nmixtures || background.height != cur.height))
+    throw std::invalid_argument("nmd_classify_fill: background model size or disparity constant");
+  T3D_DISPATCH(device, nmd_classify_fill, prev, cur, next, filled, nmd_class, background, p);
 }
 
 void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],

@@ -37,10 +37,12 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
                      ImageView<std::uint8_t> deviation, int nmixtures, Device device);
 
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
-// joint bilateral. prev/next (and their colour) may be empty views (first/last frame).
+// joint bilateral. prev/next (and their colour) may be empty views (first/last frame);
+// background, the depth mixture of stage 1, may be empty (no background rule).
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
-                       ImageView<std::uint8_t> nmd_class, const ShadowParams& p, Device device);
+                       ImageView<std::uint8_t> nmd_class, ImageView<const Gauss1> background,
+                       const ShadowParams& p, Device device);
 void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
                          const ImageView<const Rgb8> color[3],
                          ImageView<const std::uint8_t> nmd_class, ImageView<std::uint16_t> filled,
@@ -85,7 +87,7 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                        int);                                                                   \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
-                         ImageView<std::uint8_t>, const ShadowParams&);                        \
+                         ImageView<std::uint8_t>, ImageView<const Gauss1>, const ShadowParams&); \
   void nmd_noise_bilateral(const ImageView<const std::uint16_t>*, const ImageView<const Rgb8>*, \
                            ImageView<const std::uint8_t>, ImageView<std::uint16_t>,            \
                            const BilateralTables&);                                            \

@@ -7,8 +7,10 @@ namespace cpu {
 
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
-                       ImageView<std::uint8_t> nmd_class, const ShadowParams& p) {
-  parallel_for_2d_cpu(cur.width, cur.height, kernels::NmdRuns{prev, cur, next, filled, nmd_class, p});
+                       ImageView<std::uint8_t> nmd_class, ImageView<const Gauss1> background,
+                       const ShadowParams& p) {
+  parallel_for_2d_cpu(cur.width, cur.height,
+                      kernels::NmdRuns{prev, cur, next, background, filled, nmd_class, p});
 }
 void nmd_noise_bilateral(const ImageView<const std::uint16_t>* depth,
                          const ImageView<const Rgb8>* color, ImageView<const std::uint8_t> nmd_class,

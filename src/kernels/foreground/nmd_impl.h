@@ -6,9 +6,11 @@
 // at the first pixel of each NMD run of a scanline, the "object-edge pixel" of Yu et al. (an NMD
 // pixel whose left neighbour is valid) or an NMD pixel in column 0 (a run with no left edge,
 // always noise). That thread walks the run to its right end, classifies it by comparing its
-// length with the theoretical shadow width fb (1/z_left - 1/z_right), and fills it:
+// length with the theoretical shadow width fb (1/z_left - 1/z_right) (run_class; ours: or with
+// the shadow on the background model's depth), and fills it:
 //   shadow: trimmed mean (drop min and max) of the N first valid pixels right of the run's last
 //           pixel q0, in frames t-1, t and t+1, combined with Gaussian temporal weights;
+//           a shadow on the background: the background model's depth, pixel by pixel;
 //   noise:  provisionally the same trimmed mean in frame t (or the left neighbour at the image's
 //           right end); NoiseBilateral then replaces it where it has support.
 // Every output pixel is written by exactly one thread (runs are disjoint).
@@ -47,13 +49,16 @@ T3D_HD inline std::uint16_t round_depth(float v) {
   return r >= 65535.f ? std::uint16_t(65535) : std::uint16_t(r);
 }
 
-// Yu et al.'s test of the NMD run [x, end) of row y (x its object-edge pixel, end the first
-// valid pixel right of it or the width): shadow when its length is within threshold_px of the
-// theoretical width fb (1/z_left - 1/z_right) >= min_width_px. A run touching either image
-// border is noise.
-T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int end, int y,
-                                 const ShadowParams& p, float* width_out = nullptr) {
-  if (x <= 0 || end >= cur.width) return false;
+constexpr int kRunNoise = 0, kRunShadow = 1, kRunBackgroundShadow = 2;
+
+// The class of the NMD run [x, end) of row y (x its object-edge pixel, end the first valid
+// pixel right of it or the width). Yu et al.'s test: shadow (kRunShadow) when its length is
+// within threshold_px of the theoretical width fb (1/z_left - 1/z_right) >= min_width_px. A run
+// touching either image border is noise. Else, with a background depth model `bg` (stage 1's
+// mixture), the background rule below may give kRunBackgroundShadow.
+T3D_HD inline int run_class(ImageView<const std::uint16_t> cur, ImageView<const Gauss1> bg, int x,
+                            int end, int y, const ShadowParams& p, float* width_out = nullptr) {
+  if (x <= 0 || end >= cur.width) return kRunNoise;
   const int len = end - x;
   // z_left is the occluder's depth, z_right the shadowed background's (Yu et al.). Yu reads
   // them at the run's two neighbours. Near depth edges a sensor's lateral noise and the
@@ -76,7 +81,30 @@ T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int 
   const float width = p.fb_px_m * (1.f / zl - 1.f / zr);
   if (width_out) *width_out = width;
   const float diff = float(len) - width;
-  return width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px;
+  if (width >= p.min_width_px && (diff < 0.f ? -diff : diff) < p.threshold_px) return kRunShadow;
+  // Background rule (ours, p.bg_min_px > 0): where the background seen through a gap between two
+  // near surfaces lies wholly in the left one's shadow (the wall between the torso and an arm),
+  // the run's right neighbour is the right surface, at about the left one's depth, and Yu's
+  // width is ~0 although the shadow on the wall is several px wide. The shadowed surface is the
+  // background, whose disparity the depth model knows: a run of at least bg_min_px no longer
+  // than fb / z_left - d_bg + 1 px (d_bg: the farthest top-ranked background disparity over
+  // the run, in px; +1 px for the edge jitter) is a shadow on the background. Measured in
+  // src/matting/README.md (stage 2); bg_min_px 3 keeps the 1-2 px dropouts at near depth edges.
+  if (bg.empty() || p.bg_min_px <= 0 || len < p.bg_min_px) return kRunNoise;
+  float d_bg = 0.f;
+  bool known = false;
+  for (int i = x; i < end; ++i) {
+    const Gauss1& g = bg.row(y)[i * p.bg_nmixtures];
+    if (g.weight > 0.f && (!known || g.mean < d_bg)) {
+      d_bg = g.mean;
+      known = true;
+    }
+  }
+  if (!known) return kRunNoise;
+  const float px_per_step = p.fb_px_m * p.depth_scale / p.bg_disp_c;
+  const float width_bg = p.fb_px_m / zl - d_bg * px_per_step;
+  return width_bg >= p.min_width_px && float(len) <= width_bg + 1.f ? kRunBackgroundShadow
+                                                                       : kRunNoise;
 }
 
 // Vertical consistency (ours, p.vertical_vote): an occlusion shadow is a band along the
@@ -85,8 +113,8 @@ T3D_HD inline bool run_is_shadow(ImageView<const std::uint16_t> cur, int x, int 
 // a short dropout next to a depth step) disagrees with its neighbours. Vote of row yy over the
 // columns [x, end): +1 when an NMD run of that row overlapping them passes Yu's test, else -1
 // when any NMD pixel lies there, 0 when none does (or yy is outside the image).
-T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, int x, int end, int yy,
-                           const ShadowParams& p) {
+T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, ImageView<const Gauss1> bg, int x,
+                           int end, int yy, const ShadowParams& p) {
   if (yy < 0 || yy >= cur.height) return 0;
   int vote = 0;
   for (int i = x; i < end; ++i) {
@@ -95,7 +123,7 @@ T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, int x, int end, i
     while (s > 0 && cur(s - 1, yy) == 0) --s;
     int e = i;
     while (e < cur.width && cur(e, yy) == 0) ++e;
-    if (run_is_shadow(cur, s, e, yy, p)) return 1;
+    if (run_class(cur, bg, s, e, yy, p) != kRunNoise) return 1;
     vote = -1;
     i = e;  // the run is decided; continue right of it
   }
@@ -104,6 +132,7 @@ T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, int x, int end, i
 
 struct NmdRuns {
   ImageView<const std::uint16_t> prev, cur, next;  // prev/next: empty view when absent
+  ImageView<const Gauss1> background;              // stage 1's depth mixture; empty: absent
   ImageView<std::uint16_t> filled;
   ImageView<std::uint8_t> cls;
   ShadowParams p;
@@ -121,12 +150,13 @@ struct NmdRuns {
     const int q0 = end - 1;
 
     float width = 0.f;
-    bool shadow = run_is_shadow(cur, x, end, y, p, &width);
-    const bool own = shadow;
+    const int own_class = run_class(cur, background, x, end, y, p, &width);
+    bool shadow = own_class != kRunNoise;
+    const bool own = own_class == kRunShadow;  // the split applies to Yu's shadows
     if (p.vertical_vote && x > 0 && end < cur.width) {
       // Own test +-1 plus the rows above and below (row_vote); a tie keeps the own test.
-      const int score = (shadow ? 1 : -1) + row_vote(cur, x, end, y - 1, p) +
-                        row_vote(cur, x, end, y + 1, p);
+      const int score = (shadow ? 1 : -1) + row_vote(cur, background, x, end, y - 1, p) +
+                        row_vote(cur, background, x, end, y + 1, p);
       shadow = score > 0 || (score == 0 && shadow);
     }
 
@@ -164,9 +194,17 @@ struct NmdRuns {
       const int keep = int(width + float(p.split_margin_px) + 0.5f);
       if (end - keep > x) first_shadow = end - keep;
     }
+    // A shadow on the background (own class, kept by the vote) takes the background's depth
+    // pixel by pixel: the surface right of the run is not the one in shadow.
+    const bool on_background = shadow && own_class == kRunBackgroundShadow;
     for (int i = x; i < end; ++i) {
       const bool split = i < first_shadow;
-      filled(i, y) = split ? cur(x - 1, y) : out;
+      std::uint16_t v = split ? cur(x - 1, y) : out;
+      if (on_background) {
+        const Gauss1& g = background.row(y)[i * p.bg_nmixtures];
+        if (g.weight > 0.f && g.mean > 0.f) v = round_depth(p.bg_disp_c / g.mean);
+      }
+      filled(i, y) = v;
       cls(i, y) = split ? std::uint8_t(kClassNoise) : c;
     }
   }
