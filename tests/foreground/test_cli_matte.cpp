@@ -90,6 +90,8 @@ TEST_F(CliMatte, WritesEveryOutputOfEveryFrame) {
   }
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --boundary-kernel diagonal", &err), 2);
   EXPECT_NE(err.find("--boundary-kernel"), std::string::npos) << err;
+  EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --background-shadow-min-px 17", &err), 2);
+  EXPECT_NE(err.find("background_shadow_min_px"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(fs::path(out) / "trimap" / "000011.png"));
   fs::remove_all(out);
   fs::remove_all(seq);
