@@ -69,11 +69,13 @@ void stage(benchmark::State& state, Device d, int which) {
     const Frame f = to(scene(t, false), d);
     bg.process(f.color, f.depth, disp, mc, md, &all_valid, &ahead);
   }
-  pre.process(&a, b, &c, g, filled, cls);
+  // The preprocessing reads the learned depth model (its background rule), as in the pipeline.
+  const matting::DepthBackground model{&bg.depth_model(), bg.options().depth.nmixtures, disp};
+  pre.process(&a, b, &c, g, filled, cls, model);
   bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
   synchronize(d);
   for (auto _ : state) {
-    if (which == 0) pre.process(&a, b, &c, g, filled, cls);
+    if (which == 0) pre.process(&a, b, &c, g, filled, cls, model);
     if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
     if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls, &deviation});
     synchronize(d);
