@@ -111,8 +111,9 @@ T3D_HD inline int run_class(ImageView<const std::uint16_t> cur, ImageView<const 
 // occluder's right edge, so the NMD runs of the rows above and below overlap it and are
 // shadows too, while an isolated misclassified run (a 1-2 px shadow split by a stray pixel,
 // a short dropout next to a depth step) disagrees with its neighbours. Vote of row yy over the
-// columns [x, end): +1 when an NMD run of that row overlapping them passes Yu's test, else -1
-// when any NMD pixel lies there, 0 when none does (or yy is outside the image).
+// columns [x, end): +1 when an NMD run of that row overlapping them is a shadow by run_class
+// (Yu's test or the background rule), else -1 when any NMD pixel lies there, 0 when none does
+// (or yy is outside the image).
 T3D_HD inline int row_vote(ImageView<const std::uint16_t> cur, ImageView<const Gauss1> bg, int x,
                            int end, int yy, const ShadowParams& p) {
   if (yy < 0 || yy >= cur.height) return 0;
