@@ -50,6 +50,7 @@ struct Errors {
   double p() const { return tp / (tp + fp); }
   double r() const { return tp / (tp + fn); }
   double errors() const { return fp + fn; }
+  void merge(const Errors& o) { tp += o.tp, fp += o.fp, fn += o.fn; }
   void add(bool predicted, bool truth) {
     tp += predicted && truth;
     fp += predicted && !truth;
@@ -94,10 +95,8 @@ TEST(ShadowBayesOracle, NoDetectorExpectsFewerErrorsAndTheOracleIsCalibrated) {
     }
     std::cout << "actor-" << n << ": ours P " << video_ours.p() << " R " << video_ours.r()
               << "; oracle P " << video_oracle.p() << " R " << video_oracle.r() << "\n";
-    for (Errors* e : {&ours, &oracle}) {
-      const Errors& v = e == &ours ? video_ours : video_oracle;
-      e->tp += v.tp, e->fp += v.fp, e->fn += v.fn;
-    }
+    ours.merge(video_ours);
+    oracle.merge(video_oracle);
   }
   std::cout << "all: ours P " << ours.p() << " R " << ours.r() << " errors " << ours.errors()
             << "; oracle P " << oracle.p() << " R " << oracle.r() << " errors " << oracle.errors()
