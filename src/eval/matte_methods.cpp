@@ -44,7 +44,10 @@ class BgSub : public MatteMethod {
 
 class ClosedForm : public MatteMethod {
  public:
-  explicit ClosedForm(Device d) : device_(d) { opt_.solver = ClosedFormSolver::Blocks; }
+  ClosedForm(Device d, const ClosedFormOptions& o) : device_(d), opt_(o) {
+    if (d != Device::CPU && o.solver == ClosedFormSolver::Global)
+      throw UsageError("closed-form:solver=global runs on the CPU only (use --backend cpu)");
+  }
   std::vector<MatteOutput> push(const Frame& raw, const matting::ForegroundResult& r) override {
     const auto t0 = Clock::now();
     MatteOutput o{r.index, closed_form_matte(raw.color, r.trimap, opt_, device_).to(Device::CPU)};
@@ -154,14 +157,16 @@ const std::vector<std::string>& matte_method_names() {
 
 std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device device) {
   if (name == "bgsub") return std::make_unique<BgSub>();
-  if (name == "closed-form") return std::make_unique<ClosedForm>(device);
+  if (name == "closed-form" || name.rfind("closed-form:", 0) == 0)
+    return std::make_unique<ClosedForm>(device, parse_closed_form_options(name));
   if (name == "temporal" || name.rfind("temporal:", 0) == 0)
     return std::make_unique<Temporal>(device, parse_temporal_options(name));
   if (name == "freecam") return std::make_unique<FreeCam>();
   if (name == "info-flow") return std::make_unique<InfoFlow>();
   throw UsageError("unknown matting method '" + name +
                    "' (temporal, closed-form, bgsub, freecam, info-flow; temporal:key=value:... "
-                   "sets temporal matting options, e.g. temporal:previous_alpha_weight=0)");
+                   "sets temporal matting options, e.g. temporal:previous_alpha_weight=0; closed-form:solver=global "
+                   "is Levin's exact per-frame solve)");
 }
 
 }  // namespace t3d::eval

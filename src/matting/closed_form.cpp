@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "kernels/matting/block_matting.h"
 #include "kernels/matting/matting_impl.h"
+#include "matting/method_spec.h"
 
 namespace t3d {
 
@@ -22,8 +23,30 @@ void validate(const ClosedFormOptions& o) {
     throw UsageError(std::string("closed-form") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("closed-form: max_iter must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("closed-form: tol must be positive");
+  if (o.passes < 1 || o.passes > 2) throw UsageError("closed-form: passes must be 1 or 2");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("closed-form: block sizes and max_unknowns must be positive");
+}
+
+ClosedFormOptions parse_closed_form_options(const std::string& spec) {
+  ClosedFormOptions o;
+  o.solver = ClosedFormSolver::Blocks;
+  for_each_method_option(spec, "closed-form", [&](const MethodOption& m) {
+    if (m.key == "solver" && (m.text == "global" || m.text == "blocks"))
+      o.solver = m.text == "global" ? ClosedFormSolver::Global : ClosedFormSolver::Blocks;
+    else if (m.key == "solver")
+      throw UsageError("matting method '" + spec + "': solver must be global or blocks, got '" + m.text + "'");
+    else if (m.key == "margin") o.margin = m.whole();
+    else if (m.key == "max_margin") o.max_margin = m.whole();
+    else if (m.key == "tol") o.tol = m.number();
+    else if (m.key == "max_iter") o.max_iter = m.whole();
+    else if (m.key == "passes") o.passes = m.whole();
+    else
+      throw UsageError("matting method '" + spec + "': unknown option '" + m.key +
+                       "' (solver, margin, max_margin, tol, max_iter, passes)");
+  });
+  validate(o);
+  return o;
 }
 
 namespace {
@@ -138,6 +161,7 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   sp.lambda = o.lambda;
   sp.max_iter = o.max_iter;
   sp.tol = o.tol;
+  sp.passes = o.passes;
   fill_mk_table(sp, std::sqrt(2.0));
   // Known pixels (and pixels of no block) from the trimap, then every block's unknowns.
   Image<float> alpha(img.width(), img.height(), device);

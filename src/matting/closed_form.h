@@ -16,6 +16,7 @@
 //    each block grown by a margin of context, solved by Jacobi-preconditioned CG (block_matting.h);
 //    this is the per-frame GPU baseline and the temporal method without temporal neighbours.
 #include <cstdint>
+#include <string>
 
 #include "core/device.h"
 #include "core/image.h"
@@ -36,7 +37,18 @@ struct ClosedFormOptions {
   int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
+  // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
+  // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
+  int passes = 1;
 };
+
+void validate(const ClosedFormOptions& o);  // UsageError naming the option
+
+// Options from a method spec "closed-form:key=value:..." (keys: solver=global|blocks, margin,
+// max_margin, tol, max_iter, passes) or "closed-form" alone. A spec starts from the block solver (the
+// per-frame baseline of `tele3d eval matte`, which runs on both backends); solver=global is
+// Levin's exact solve (CPU only). Validated; UsageError naming the spec and the bad option.
+ClosedFormOptions parse_closed_form_options(const std::string& spec);
 
 // Alpha in [0, 1] (float, on `device`); known trimap pixels get 0 or 1. img and trimap may live
 // on any device (copied where needed). Throws UsageError for bad options or the Global solver on

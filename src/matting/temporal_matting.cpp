@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/memory.h"
+#include "matting/method_spec.h"
 
 namespace t3d {
 
@@ -30,6 +31,7 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError(std::string("temporal matting") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("temporal matting: max_iter must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("temporal matting: tol must be positive");
+  if (o.passes < 1 || o.passes > 2) throw UsageError("temporal matting: passes must be 1 or 2");
   if (o.band_union < kBandUnionOff || o.band_union > kBandUnionAll)
     throw UsageError("temporal matting: band_union must be 0, 1 or 2");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
@@ -37,48 +39,28 @@ void validate(const TemporalMattingOptions& o) {
 }
 
 TemporalMattingOptions parse_temporal_options(const std::string& spec) {
-  if (spec != "temporal" && spec.rfind("temporal:", 0) != 0)
-    throw UsageError("matting method '" + spec + "': expected temporal or temporal:key=value:...");
   TemporalMattingOptions o;
-  std::size_t pos = spec.find(':');
-  while (pos != std::string::npos) {
-    const std::size_t next = spec.find(':', pos + 1);
-    const std::string kv = spec.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
-    const std::size_t eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("matting method '" + spec + "': expected key=value, got '" + kv + "'");
-    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-    double val = 0;
-    try {
-      std::size_t used = 0;
-      val = std::stod(v, &used);
-      if (used != v.size()) throw std::invalid_argument(v);
-    } catch (const std::exception&) {
-      throw UsageError("matting method '" + spec + "': '" + v + "' is not a number");
-    }
-    // Integer options take whole numbers only (8.5 is an error, not 8).
-    auto whole = [&]() {
-      if (!(val == std::floor(val) && std::abs(val) < 1e9))
-        throw UsageError("matting method '" + spec + "': " + k + " must be a whole number, got '" + v + "'");
-      return int(val);
-    };
-    if (k == "previous_alpha_weight") o.previous_alpha_weight = val;
-    else if (k == "tol") o.tol = val;
-    else if (k == "max_iter") o.max_iter = whole();
-    else if (k == "margin") o.margin = whole();
-    else if (k == "max_margin") o.max_margin = whole();
-    else if (k == "search_radius") o.search_radius = whole();
-    else if (k == "neighbours") o.neighbours = whole();
-    else if (k == "knn_epsilon") o.knn_epsilon = val;
-    else if (k == "knn_weight") o.knn_weight = val;
-    else if (k == "warm_start") o.warm_start = val != 0;
-    else if (k == "feature_blur") o.feature_blur = val != 0;
-    else if (k == "band_union") o.band_union = whole();
+  for_each_method_option(spec, "temporal", [&](const MethodOption& m) {
+    const std::string& k = m.key;
+    const auto val = [&] { return m.number(); };
+    if (k == "previous_alpha_weight") o.previous_alpha_weight = val();
+    else if (k == "tol") o.tol = val();
+    else if (k == "max_iter") o.max_iter = m.whole();
+    else if (k == "margin") o.margin = m.whole();
+    else if (k == "max_margin") o.max_margin = m.whole();
+    else if (k == "search_radius") o.search_radius = m.whole();
+    else if (k == "neighbours") o.neighbours = m.whole();
+    else if (k == "knn_epsilon") o.knn_epsilon = val();
+    else if (k == "knn_weight") o.knn_weight = val();
+    else if (k == "warm_start") o.warm_start = val() != 0;
+    else if (k == "feature_blur") o.feature_blur = val() != 0;
+    else if (k == "band_union") o.band_union = m.whole();
+    else if (k == "passes") o.passes = m.whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
-                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union)");
-    pos = next;
-  }
+                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes)");
+  });
   validate(o);
   return o;
 }
@@ -187,6 +169,7 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   sp.search_radius = opt_.search_radius;
   sp.max_iter = opt_.max_iter;
   sp.tol = opt_.tol;
+  sp.passes = opt_.passes;
   fill_mk_table(sp, opt_.sigma);
   // Known pixels (and pixels of no block) from the current frame's own trimap.
   Image<float> alpha(W, H, device);

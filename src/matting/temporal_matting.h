@@ -92,6 +92,9 @@ struct TemporalMattingOptions {
   int max_margin = 8;
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
+  // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
+  // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
+  int passes = 1;
 };
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option

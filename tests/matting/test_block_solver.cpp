@@ -251,6 +251,33 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
   EXPECT_LT(worst_x, 1e-4);
 }
 
+// The overlapping Schwarz pass (passes 2: context rings held to pass 1's alpha) on both backends.
+TEST(BlockSolverParity, SecondPassAgreesWithTheCpu) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  const Seq s = noisy_sequence(160, 120, 6.f);
+  TemporalMattingOptions o;
+  o.passes = 2;
+  o.margin = o.max_margin = 3;  // little context, so that the second pass changes alpha
+  TemporalMatting cpu_tm(o), gpu_tm(o);
+  auto run = [&](TemporalMatting& tm, Device d) {
+    return tm.process({&s.f[0].color, &s.f[0].trimap}, {&s.f[1].color, &s.f[1].trimap},
+                      {&s.f[2].color, &s.f[2].trimap}, d).to(Device::CPU);
+  };
+  const Image<float> a_cpu = run(cpu_tm, Device::CPU), a_gpu = run(gpu_tm, Device::CUDA);
+  TemporalMattingOptions o1 = o;
+  o1.passes = 1;
+  TemporalMatting cpu_one(o1);
+  const Image<float> a_one = run(cpu_one, Device::CPU);
+  float worst = 0, changed = 0;
+  for (std::size_t i = 0; i < a_cpu.size(); ++i) {
+    worst = std::max(worst, std::abs(a_cpu.data()[i] - a_gpu.data()[i]));
+    changed = std::max(changed, std::abs(a_cpu.data()[i] - a_one.data()[i]));
+  }
+  std::printf("second pass: CPU/CUDA max |dalpha| = %.3g; max change over one pass %.3g\n", worst, changed);
+  EXPECT_GT(changed, 1e-3);
+  EXPECT_LT(worst, 1e-4);
+}
+
 // Every CUDA CG launch shape gives the CPU's solution: p and A p in global memory
 // (shared_vars 0), all in shared memory, the blocks with the most windows in a concurrent 1024-thread launch,
 // and those blocks each on a cluster of 2, 4 or 8 thread blocks (64 to 1024 threads each);

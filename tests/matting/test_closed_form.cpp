@@ -49,6 +49,29 @@ TEST_P(ClosedFormBlocks, BlockSolveMatchesGroundTruthAndGlobal) {
   EXPECT_LT(test::max_abs_diff_unknown(a, g, s.trimap), 0.02f);
 }
 
+// One overlapping Schwarz step (passes 2): with the context rings held to the first pass's
+// alpha, a block solve with too little context (margin 2 px in a 14-px band of a noisy soft edge,
+// so that many blocks hold no known pixel of one side) comes closer to Levin's exact solve.
+TEST_P(ClosedFormBlocks, SecondPassApproachesTheGlobalSolve) {
+  const test::SyntheticMatte s = test::soft_disk(128, 96, 30.f, 10.f, 2.f, 6.f);
+  const Image<float> g = closed_form_matte(s.color, s.trimap);
+  double dist[2] = {0, 0};
+  int n = 0;
+  for (int passes = 1; passes <= 2; ++passes) {
+    ClosedFormOptions o;
+    o.solver = ClosedFormSolver::Blocks;
+    o.margin = o.max_margin = 2;
+    o.passes = passes;
+    const Image<float> a = closed_form_matte(on_device(s.color), on_device(s.trimap), o, device()).to(Device::CPU);
+    n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (s.trimap.data()[i] == 128) dist[passes - 1] += std::abs(a.data()[i] - g.data()[i]), ++n;
+  }
+  std::printf("mean |block - global| over %d unknowns: 1 pass %.4f, 2 passes %.4f\n", n, dist[0] / n, dist[1] / n);
+  EXPECT_GT(dist[0] / n, 0.01);  // the case has a truncation error to remove
+  EXPECT_LT(dist[1], 0.75 * dist[0]);
+}
+
 T3D_INSTANTIATE_DEVICE_TEST(ClosedFormBlocks);
 
 TEST(Foreground, RecoversBothColoursOfABlend) {

@@ -1,8 +1,10 @@
-// The method spec parser shared by `tele3d eval matte --methods`, tele3d_soak --method and the
-// benchmarks' T3D_BENCH_TEMPORAL: keys set their fields, anything else is a usage error.
+// The method spec parsers (temporal and closed-form) shared by `tele3d eval matte --methods`,
+// tele3d_soak --method and the benchmarks' T3D_BENCH_TEMPORAL: keys set their fields, anything
+// else is a usage error.
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "matting/closed_form.h"
 #include "matting/temporal_matting.h"
 
 using namespace t3d;
@@ -32,4 +34,23 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
                            "temporal:tol=1e-5x", "temporal:no_such_key=1", "temporal:neighbours=9",
                            "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
+}
+
+// closed-form:key=value:... (the same spec syntax; starts from the block solver).
+TEST(ClosedFormOptions, SpecStartsFromTheBlockSolverAndSetsItsKeys) {
+  const ClosedFormOptions d;
+  EXPECT_EQ(parse_closed_form_options("closed-form").solver, ClosedFormSolver::Blocks);
+  const ClosedFormOptions o = parse_closed_form_options("closed-form:solver=global:max_margin=24:tol=1e-8");
+  EXPECT_EQ(o.solver, ClosedFormSolver::Global);
+  EXPECT_EQ(o.max_margin, 24);
+  EXPECT_DOUBLE_EQ(o.tol, 1e-8);
+  EXPECT_EQ(o.margin, d.margin);
+  EXPECT_EQ(parse_closed_form_options("closed-form:solver=blocks").solver, ClosedFormSolver::Blocks);
+}
+
+TEST(ClosedFormOptions, BadSpecsAreUsageErrors) {
+  for (const char* spec : {"temporal", "closed-formx", "closed-form:solver=exact", "closed-form:solver",
+                           "closed-form:margin=1.5", "closed-form:no_such_key=1", "closed-form:margin=8:max_margin=6",
+                           "closed-form:tol=abc"})
+    EXPECT_THROW(parse_closed_form_options(spec), UsageError) << spec;
 }

@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "core/dispatch.h"
+#include "core/image.h"
+#include "core/memory.h"
 
 namespace t3d {
 
@@ -59,6 +61,26 @@ void BlockMattingSolver::solve(const BlockPlan& plan, const kernels::matting::Fr
   if (params.knn < 1 || params.knn > kernels::matting::kWin - 1)
     throw std::invalid_argument("BlockMattingSolver: knn must be 1..8");
   if (params.max_iter < 1) throw std::invalid_argument("BlockMattingSolver: max_iter must be >= 1");
+  if (params.passes < 1 || params.passes > 2) throw std::invalid_argument("BlockMattingSolver: passes must be 1 or 2");
+  if (params.passes == 2) {
+    // Pass 1, then pass 2 with the context rings held to pass 1's alpha (a copy: pass 2 rewrites
+    // `alpha` while other blocks read their rings).
+    kernels::matting::SolveParams first = params;
+    first.passes = 1;
+    solve(plan, frames, first, alpha, device);
+    const BlockSolveStats s1 = stats_;
+    Image<float> held(alpha.width, alpha.height, device);
+    device_memcpy_2d(held.data(), std::size_t(alpha.width) * sizeof(float), device, alpha.data,
+                     std::size_t(alpha.stride) * sizeof(float), device, std::size_t(alpha.width) * sizeof(float),
+                     std::size_t(alpha.height));
+    kernels::matting::Frames second_frames = frames;
+    second_frames.boundary = held.cview();
+    solve(plan, second_frames, first, alpha, device);
+    synchronize(device);
+    stats_.windows_ms += s1.windows_ms;
+    stats_.cg_ms += s1.cg_ms;
+    return;
+  }
   last_device_ = device;
   stats_ = {};
   require_device(device);

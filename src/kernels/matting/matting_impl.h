@@ -286,6 +286,11 @@ struct Frames {
   // unknown of the current frame is pulled towards the MK-weighted mean of it over the window's
   // neighbours in the previous frame (build_window's `prior` output; temporal_matting.h says why).
   ImageView<const float> prior;
+  // Optional (null data: none): the current frame's alpha from a previous pass over all blocks
+  // (overlapping Schwarz, SolveParams::passes). The unknowns of the current frame on the outer
+  // kSchwarzRing px of a block's context E (where E does not end at the image border) are held
+  // to it (weight lambda, like known pixels), and every current-frame unknown starts from it.
+  ImageView<const float> boundary;
   int count;    // 1 (per-frame closed form) or 3 (previous, current, next)
   int current;  // index of the frame whose alpha is kept
 };
@@ -301,6 +306,9 @@ struct SolveParams {
   int search_radius = 3;  // KNN candidates within +-radius px (and all frames) inside E
   int max_iter = 300;
   double tol = 1e-6;      // stop when |r| <= tol * max(|b|, lambda)
+  // Passes over all blocks (1 or 2): the second holds each block's context ring to the first
+  // pass's alpha (Frames::boundary), one overlapping Schwarz step towards the whole-frame solve.
+  int passes = 1;
   // Window records in factored form (see window_is_dense); set by the backend, not a method option.
   bool factored_windows = false;
   float mk[kMkTable];     // exp(-d2 / (2 sigma^2)), built on the host
@@ -583,7 +591,20 @@ struct BandUnion {
   }
 };
 
-// Constraint of a variable: lambda on known pixels (D), right-hand side lambda * beta.
+// Width of the context ring a Schwarz pass holds (Frames::boundary): the 3x3 windows couple
+// pixels 2 apart, so with 2 rings held every pixel further in has all of its windows, i.e. the
+// whole-frame system's equation, inside the block.
+constexpr int kSchwarzRing = 2;
+
+// Whether (x, y), a pixel of b's context E, lies on E's outer kSchwarzRing px on a side where E
+// does not end at the image border (w x h).
+T3D_HD inline bool on_schwarz_ring(const BlockDesc& b, int x, int y, int w, int h) {
+  return (x < b.ex + kSchwarzRing && b.ex > 0) || (x >= b.ex + b.ew - kSchwarzRing && b.ex + b.ew < w) ||
+         (y < b.ey + kSchwarzRing && b.ey > 0) || (y >= b.ey + b.eh - kSchwarzRing && b.ey + b.eh < h);
+}
+
+// Constraint of a variable: lambda on known pixels (D), right-hand side lambda * beta; with
+// Frames::boundary, lambda towards it on the context ring of the current frame.
 T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, const SolveParams& p,
                                        int local, double* d, double* rhs, double* x0) {
   const int plane = b.ew * b.eh;
@@ -592,6 +613,14 @@ T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, cons
   const int y = b.ey + r / b.ew, x = b.ex + r % b.ew;
   const std::uint8_t tri = f.trimap[t](x, y);
   const double beta = tri == 255 ? 1.0 : 0.0;
+  if (is_unknown(tri) && f.boundary.data != nullptr && t == f.current) {
+    const double a = double(f.boundary(x, y));
+    const bool held = on_schwarz_ring(b, x, y, f.boundary.width, f.boundary.height);
+    *d = held ? p.lambda : 0.0;
+    *rhs = held ? p.lambda * a : 0.0;
+    *x0 = a;
+    return;
+  }
   if (is_unknown(tri)) {
     *d = 0.0;
     *rhs = 0.0;
