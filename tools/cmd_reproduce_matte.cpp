@@ -18,9 +18,9 @@ void setup(CLI::App& app) {
   app.add_option("--scored-frames", o->scored_frames, "person frames per video (default 12, --quick 8)");
   app.add_flag("--quick", o->quick, "actor-1 and one composite only");
   auto m = std::make_shared<std::string>();
-  app.add_option("--methods", *m, "metric table's methods, comma-separated (default: all; closed-form always)");
+  app.add_option("--methods", *m, "metric table's methods, comma-separated (default: all; both closed-form baselines always)");
   app.add_flag("--metrics-only", o->metrics_only,
-               "metric table only (no Table 4.1 / figures); summary.md: ratios to closed-form");
+               "metric table only (no Table 4.1 / figures); summary.md: ratios to the exact and the block closed-form");
   app.callback([o, d, g, m] {
     o->methods = t3d::io::split_list(*m);
     for (const auto& name : o->methods) t3d::eval::make_matte_method(name, t3d::Device::CPU);  // UsageError early
