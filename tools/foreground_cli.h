@@ -10,9 +10,9 @@
 namespace t3d::tools {
 
 // Adds --edge-search-px, --[no-]vertical-vote, --split-margin-px, --background-shadow-min-px,
-// --boundary-kernel,
-// --depth-interior-radius, --[no-]color-rescue, --depth-ahead-steps, --erode-iterations,
-// --dilate-iterations, --[no-]color-shadow, --color-shadow-beta-lo, --[no-]color-shadow-gate.
+// --boundary-kernel, --depth-interior-radius, --[no-]color-rescue, --depth-ahead-steps,
+// --erode-iterations, --dilate-iterations, --[no-]color-shadow, --color-shadow-beta-lo,
+// --[no-]color-shadow-gate.
 void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo);
 
 // Checks them (UsageError naming the option's rule).

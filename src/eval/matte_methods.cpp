@@ -45,6 +45,7 @@ class BgSub : public MatteMethod {
 class ClosedForm : public MatteMethod {
  public:
   ClosedForm(Device d, const ClosedFormOptions& o) : device_(d), opt_(o) {
+    // closed_form_matte refuses it too, but only at the first frame: refuse before any output.
     if (d != Device::CPU && o.solver == ClosedFormSolver::Global)
       throw UsageError("closed-form:solver=global runs on the CPU only (use --backend cpu)");
   }

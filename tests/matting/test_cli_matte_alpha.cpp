@@ -94,6 +94,8 @@ TEST_F(CliMatteAlpha, EvalMatteExitCodes) {
   EXPECT_EQ(run("eval matte" + in + " --methods nonsense"), 2);
   EXPECT_EQ(run("eval matte" + in + " --methods temporal:bogus=1"), 2);
   EXPECT_EQ(run("eval matte" + in + " --methods temporal:tol=abc"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --methods closed-form:solver=exact"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --methods temporal:passes=3"), 2);
   EXPECT_EQ(run("eval matte" + in + " --frames -1"), 2);
   EXPECT_EQ(run("eval matte" + in + " --backend nonsense"), 2);
   EXPECT_EQ(run("eval matte --in " + seq_.string()), 2);  // --json missing

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "eval/matte_methods.h"
 #include "matting/closed_form.h"
 #include "matting/temporal_matting.h"
 
@@ -53,4 +54,12 @@ TEST(ClosedFormOptions, BadSpecsAreUsageErrors) {
                            "closed-form:margin=1.5", "closed-form:no_such_key=1", "closed-form:margin=8:max_margin=6",
                            "closed-form:tol=abc"})
     EXPECT_THROW(parse_closed_form_options(spec), UsageError) << spec;
+}
+
+// Levin's exact solve is CPU-only: asking for it on CUDA is refused when the method is made,
+// before any frame is matted (no GPU needed to check it).
+TEST(ClosedFormOptions, ExactSolveOnCudaIsRefusedUpFront) {
+  EXPECT_THROW(eval::make_matte_method("closed-form:solver=global", Device::CUDA), UsageError);
+  EXPECT_NO_THROW(eval::make_matte_method("closed-form:solver=global", Device::CPU));
+  EXPECT_NO_THROW(eval::make_matte_method("closed-form", Device::CUDA));
 }

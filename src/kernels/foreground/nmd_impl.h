@@ -196,7 +196,8 @@ struct NmdRuns {
       if (end - keep > x) first_shadow = end - keep;
     }
     // A shadow on the background (own class, kept by the vote) takes the background's depth
-    // pixel by pixel: the surface right of the run is not the one in shadow.
+    // pixel by pixel: the surface right of the run is not the one in shadow. Pixels the model
+    // has no Gaussian for keep the trimmed mean `out`.
     const bool on_background = shadow && own_class == kRunBackgroundShadow;
     for (int i = x; i < end; ++i) {
       const bool split = i < first_shadow;
