@@ -41,6 +41,10 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
   app.add_option("--gap-reach", fo.trimap.gap_reach,
                  "trimap detail band: gap lines up to 2 * reach - 1 px wide (sides looked for 2..reach px away)");
   app.add_option("--gap-grow", fo.trimap.gap_grow, "trimap detail band: gap lines grown by the diamond of this radius");
+  app.add_option("--foreground-rate-scale", fo.background.foreground_rate_scale,
+                 "background model after the learning frames: learning rate where the previous frame's trimap "
+                 "is foreground or unknown, as a fraction of the online rate (0: selective update, a still "
+                 "person is never absorbed; 1: KB/OpenCV MOG's update everywhere)");
   auto& cs = fo.background.color_shadow;
   app.add_flag("--color-shadow,!--no-color-shadow", cs.enabled,
                "colour mask: cast-shadow test (darker than the background, same chromaticity); "
@@ -76,7 +80,8 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"gap_grow", fo.trimap.gap_grow},
           {"color_shadow", cs.enabled},
           {"color_shadow_gate", cs.depth_gate},
-          {"color_shadow_beta_lo", cs.beta_lo}};
+          {"color_shadow_beta_lo", cs.beta_lo},
+          {"foreground_rate_scale", fo.background.foreground_rate_scale}};
 }
 
 }  // namespace t3d::tools

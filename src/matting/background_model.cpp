@@ -34,6 +34,8 @@ void BackgroundModelOptions::validate() const {
   if (history < 1) throw UsageError("background model: history must be >= 1");
   if (learn_frames < 1) throw UsageError("background model: learn_frames must be >= 1");
   if (!(depth_ahead_steps > 0.f)) throw UsageError("background model: depth_ahead_steps must be > 0");
+  if (!(foreground_rate_scale >= 0.f && foreground_rate_scale <= 1.f))
+    throw UsageError("background model: foreground_rate_scale must be in [0, 1]");
 }
 
 BackgroundModel::BackgroundModel(BackgroundModelOptions options) : opt_(options) {
@@ -67,6 +69,7 @@ GmmParams BackgroundModel::params(const GmmOptions& o, int channels, float rate)
   p.init_var = o.init_sigma * o.init_sigma;
   p.init_weight = o.init_weight;
   p.init_sort_key = float(double(o.init_weight) / (double(o.init_sigma) * std::sqrt(double(channels))));
+  p.held_learning_rate = rate;
   return p;
 }
 
@@ -94,7 +97,8 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
                               DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
                               Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class,
                               Image<std::uint8_t>* mask_ahead,
-                              Image<std::uint8_t>* color_deviation) {
+                              Image<std::uint8_t>* color_deviation,
+                              const Image<std::uint8_t>* hold) {
   if (color.width() != depth.width() || color.height() != depth.height() ||
       color.device() != depth.device())
     throw std::invalid_argument("BackgroundModel: colour and depth differ in size or device");
@@ -110,11 +114,17 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
   ensure_model(depth_model_, depth.width(), depth.height(), opt_.depth.nmixtures, d);
   mask_color.resize(color.width(), color.height(), d);
   mask_depth.resize(depth.width(), depth.height(), d);
+  if (hold && !hold->empty() &&
+      (hold->width() != color.width() || hold->height() != color.height() || hold->device() != d))
+    throw std::invalid_argument("BackgroundModel: the hold mask differs in size or device");
   const float rate = next_learning_rate();
-  gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(),
-                 params(opt_.color, 3, rate), d);
-  gmm_depth_update(depth.view(), depth_model_.view(), mask_depth.view(),
-                   params(opt_.depth, 1, rate), to_disp, d);
+  // The hold mask applies to online updates only: the learning frames show the background alone.
+  const bool holding = hold && !hold->empty() && frames_ + 1 > opt_.learn_frames;
+  const ImageView<const std::uint8_t> held = holding ? hold->cview() : ImageView<const std::uint8_t>{};
+  GmmParams pc = params(opt_.color, 3, rate), pd = params(opt_.depth, 1, rate);
+  pc.held_learning_rate = pd.held_learning_rate = rate * opt_.foreground_rate_scale;
+  gmm_rgb_update(color.view(), color_model_.view(), mask_color.view(), pc, d, held);
+  gmm_depth_update(depth.view(), depth_model_.view(), mask_depth.view(), pd, to_disp, d, held);
   if (cs.enabled) {
     const ColorShadowParams sp{opt_.color.nmixtures, cs.beta_lo, cs.beta_hi,
                                cs.chroma * cs.chroma, 16.f * 16.f * 3.f,  // |mu| < 16 levels/ch: too dark

@@ -50,6 +50,12 @@ struct BackgroundModelOptions {
   GmmOptions depth{5, 0.7f, 2.5f, 2.f, 8.f, 0.05f};
   int history = 300;          // [1, inf) window L: online learning rate 1/L after learn_frames
   bool update_online = true;  // false: the model is frozen after learn_frames frames
+  // [0, 1] ours, selective update: after learn_frames, pixels of the hold mask (the pipeline
+  // passes the previous frame's trimap: foreground and unknown band) learn at this fraction of
+  // the online rate. 0: they are classified but not learned, so a person who stands still is
+  // never absorbed; 1: KB's update everywhere, as OpenCV's MOG (a still person becomes
+  // background after ~90 frames at history 300). Measured: src/matting/README.md.
+  float foreground_rate_scale = 0.f;
   ColorShadowOptions color_shadow;
   int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
   // (0, inf) ours: the depth-ahead mask (DepthAheadParams) marks measured depth at least this
@@ -70,12 +76,14 @@ class BackgroundModel : public FrameStage {
   // preprocessing's classes of `depth`) is needed by the depth-gated colour shadow test and by
   // mask_ahead, which (when given) receives the depth-ahead mask (depth_ahead_steps).
   // color_deviation (when given) receives max_c |colour - top Gaussian's mean| in levels, for the
-  // trimap's detail band (kernels ColorDeviation).
+  // trimap's detail band (kernels ColorDeviation). hold (when given and not empty; frame size, on
+  // the same device): nonzero pixels learn at foreground_rate_scale times the online rate.
   void process(const Image<Rgb8>& color, const Image<std::uint16_t>& depth,
                DepthToDisparity to_disp, Image<std::uint8_t>& mask_color,
                Image<std::uint8_t>& mask_depth, const Image<std::uint8_t>* nmd_class = nullptr,
                Image<std::uint8_t>* mask_ahead = nullptr,
-               Image<std::uint8_t>* color_deviation = nullptr);
+               Image<std::uint8_t>* color_deviation = nullptr,
+               const Image<std::uint8_t>* hold = nullptr);
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

@@ -82,6 +82,7 @@ void ForegroundPipeline::reset() {
   prev_.reset();
   cur_.reset();
   background_.reset();
+  hold_ = Image<std::uint8_t>();
   times_ = {};
 }
 
@@ -103,11 +104,15 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   {
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
-                        &r.nmd_class, ahead, deviation);
+                        &r.nmd_class, ahead, deviation, &hold_);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
     trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {ahead, &r.nmd_class, deviation});
+    if (!r.background_frame) {
+      hold_.resize(r.trimap.width(), r.trimap.height(), d);
+      hold_.copy_from(r.trimap);
+    }
   }
   if (opt_.keep_color) r.color = cur.color.clone();
   ++times_.frames;

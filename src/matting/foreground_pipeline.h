@@ -70,6 +70,8 @@ class ForegroundPipeline {
   Preprocessor preprocess_;
   TrimapGenerator trimap_;
   std::optional<Frame> prev_, cur_;
+  // The previous frame's trimap: the background model's hold mask (selective update).
+  Image<std::uint8_t> hold_;
   StageTimes times_;
 };
 

@@ -88,6 +88,71 @@ TEST_P(BackgroundModelTest, FrozenModelKeepsAStillObjectForeground) {
   EXPECT_EQ(c2(cx, cy), 0);
 }
 
+// Selective update: a box that stands still for 100 frames after the learning phase, with the
+// previous frame's colour mask as the hold mask (what the pipeline passes, up to the band).
+// Analytic expectation: held pixels are never learned, so the box stays foreground at scale 0;
+// at scale 1 the hold changes nothing and the model absorbs the box (rate 1/20, as the online
+// model of FrozenModelKeepsAStillObjectForeground); pixels outside the hold keep learning.
+TEST_P(BackgroundModelTest, HoldMaskKeepsAStillObjectForeground) {
+  const test::BoxScene s;
+  auto run = [&](float scale, Image<std::uint8_t>& mc, Image<std::uint8_t>& md) {
+    BackgroundModelOptions o;
+    o.color_shadow.enabled = false;
+    o.learn_frames = 20;
+    o.history = 20;
+    o.foreground_rate_scale = scale;
+    BackgroundModel model(o);
+    Image<std::uint8_t> hold;
+    for (int t = 0; t < 120; ++t) {
+      const Frame f = s.frame(t, t >= 20);
+      model.process(on_device(f.color), on_device(f.depth), disparity(s), mc, md, nullptr, nullptr,
+                    nullptr, &hold);
+      hold = mc.clone();
+    }
+  };
+  Image<std::uint8_t> held_c, held_d, plain_c, plain_d;
+  run(0.f, held_c, held_d);
+  run(1.f, plain_c, plain_d);
+  const auto c = held_c.to(Device::CPU), d = held_d.to(Device::CPU), c1 = plain_c.to(Device::CPU);
+  const int cx = (s.box_x0 + s.box_x1) / 2, cy = (s.box_y0 + s.box_y1) / 2;
+  EXPECT_EQ(c(cx, cy), 255);
+  EXPECT_EQ(d(cx, cy), 255);  // the depth model is held by the colour mask too
+  EXPECT_EQ(c1(cx, cy), 0);   // scale 1: absorbed, as without a hold mask
+  EXPECT_EQ(c(1, 1), 0);      // the wall outside stays background
+}
+
+// Parity with a random hold mask and a held rate between 0 and the online rate.
+TEST_P(BackgroundModelTest, HeldPixelsMatchTheCpuBackendExactly) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> jump(0, 5), level(0, 255), coin(0, 1);
+  const int w = 53, h = 37;
+  BackgroundModelOptions o;
+  o.color_shadow.enabled = false;
+  o.learn_frames = 5;
+  o.history = 10;
+  o.foreground_rate_scale = 0.25f;
+  BackgroundModel ref(o), dev(o);
+  const DepthToDisparity to_disp{580.f * 0.075f * 8.f * 1000.f};
+  Image<std::uint8_t> rc, rd, dc, dd;
+  for (int t = 0; t < 40; ++t) {
+    Image<Rgb8> c(w, h, Device::CPU);
+    Image<std::uint16_t> z(w, h, Device::CPU);
+    Image<std::uint8_t> hold(w, h, Device::CPU);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const bool j = jump(rng) == 0;
+      const auto v = std::uint8_t(j ? level(rng) : 100 + jump(rng));
+      c.data()[i] = {v, std::uint8_t(255 - v), v};
+      z.data()[i] = std::uint16_t(j ? 900 + 10 * level(rng) : 2000 + jump(rng));
+      hold.data()[i] = std::uint8_t(coin(rng) ? 128 : 0);
+    }
+    ref.process(c, z, to_disp, rc, rd, nullptr, nullptr, nullptr, &hold);
+    const Image<std::uint8_t> dhold = on_device(hold);
+    dev.process(on_device(c), on_device(z), to_disp, dc, dd, nullptr, nullptr, nullptr, &dhold);
+    ASSERT_EQ(count_diff(rc, dc.to(Device::CPU)), 0) << "colour mask, frame " << t;
+    ASSERT_EQ(count_diff(rd, dd.to(Device::CPU)), 0) << "depth mask, frame " << t;
+  }
+}
+
 TEST_P(BackgroundModelTest, MatchesTheCpuBackendExactly) {
   // Random colours and depths with occasional jumps: many matches, replacements and reorders.
   std::mt19937 rng(5);

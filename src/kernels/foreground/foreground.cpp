@@ -26,11 +26,13 @@ void optional_same(const V& v, const V& ref, const char* what) {
 }  // namespace
 
 void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
-                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device) {
+                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device,
+                    ImageView<const std::uint8_t> hold) {
   same_size(color, mask, "gmm_rgb_update");
+  if (!hold.empty()) same_size(hold, mask, "gmm_rgb_update (hold)");
   check_mixtures(p, model.width, color.width, "gmm_rgb_update");
   if (model.height != color.height) throw std::invalid_argument("gmm_rgb_update: model height");
-  T3D_DISPATCH(device, gmm_rgb_update, color, model, mask, p);
+  T3D_DISPATCH(device, gmm_rgb_update, color, model, mask, p, hold);
 }
 
 void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
@@ -50,11 +52,12 @@ void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb
 
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
                       ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
-                      Device device) {
+                      Device device, ImageView<const std::uint8_t> hold) {
   same_size(depth, mask, "gmm_depth_update");
+  if (!hold.empty()) same_size(hold, mask, "gmm_depth_update (hold)");
   check_mixtures(p, model.width, depth.width, "gmm_depth_update");
   if (model.height != depth.height) throw std::invalid_argument("gmm_depth_update: model height");
-  T3D_DISPATCH(device, gmm_depth_update, depth, model, mask, p, to_disp);
+  T3D_DISPATCH(device, gmm_depth_update, depth, model, mask, p, to_disp, hold);
 }
 
 void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gauss1> model,

@@ -11,12 +11,14 @@
 namespace t3d {
 
 // Stage 1 / 4.4.1: update the per-pixel mixtures with one frame and write the foreground mask.
-// model: width = frame width * p.nmixtures, height = frame height.
+// model: width = frame width * p.nmixtures, height = frame height. hold (optional, frame size):
+// pixels where it is nonzero learn at p.held_learning_rate (selective update, gmm_impl.h).
 void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
-                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device);
+                    ImageView<std::uint8_t> mask, const GmmParams& p, Device device,
+                    ImageView<const std::uint8_t> hold = {});
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
                       ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
-                      Device device);
+                      Device device, ImageView<const std::uint8_t> hold = {});
 // Optional (not in the thesis): colour-mask pixels that look like cast shadows on the
 // background become background (ColorShadowParams). model as for gmm_rgb_update. depth_mask
 // and nmd_class (frame size) are read only when p.depth_gate (else they may be empty views).
@@ -74,9 +76,10 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
 
 #define T3D_FOREGROUND_BACKEND_DECLS                                                           \
   void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
-                      const GmmParams&);                                                       \
+                      const GmmParams&, ImageView<const std::uint8_t>);                        \
   void gmm_depth_update(ImageView<const std::uint16_t>, ImageView<Gauss1>,                     \
-                        ImageView<std::uint8_t>, const GmmParams&, DepthToDisparity);          \
+                        ImageView<std::uint8_t>, const GmmParams&, DepthToDisparity,           \
+                        ImageView<const std::uint8_t>);                                        \
   void color_shadow_suppress(ImageView<const Rgb8>, ImageView<const GaussRgb>,                \
                              ImageView<std::uint8_t>, ImageView<const std::uint8_t>,           \
                              ImageView<const std::uint8_t>, const ColorShadowParams&);         \

@@ -32,6 +32,10 @@ struct GmmParams {
   float init_var;          // variance of a new Gaussian per channel ((2 init_sigma)^2)
   float init_weight;       // weight of a new Gaussian before renormalisation
   float init_sort_key;     // init_weight / sqrt(channels * init_var)
+  // Ours (selective update): the learning rate where the hold mask of GmmRgbUpdate /
+  // GmmDepthUpdate is nonzero (the previous frame's foreground and unknown band); 0 = classify
+  // only there. Unused without a hold mask.
+  float held_learning_rate;
 };
 
 // Depth -> mixture value: disparity in sub-pixel units, v = c / raw with

@@ -6,12 +6,13 @@ namespace t3d {
 namespace cuda {
 
 void gmm_rgb_update(ImageView<const Rgb8> color, ImageView<GaussRgb> model,
-                    ImageView<std::uint8_t> mask, const GmmParams& p) {
-  parallel_for_2d_cuda(color.width, color.height, kernels::GmmRgbUpdate{color, model, mask, p});
+                    ImageView<std::uint8_t> mask, const GmmParams& p, ImageView<const std::uint8_t> hold) {
+  parallel_for_2d_cuda(color.width, color.height, kernels::GmmRgbUpdate{color, model, mask, p, hold});
 }
 void gmm_depth_update(ImageView<const std::uint16_t> depth, ImageView<Gauss1> model,
-                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp) {
-  parallel_for_2d_cuda(depth.width, depth.height, kernels::GmmDepthUpdate{depth, model, mask, p, to_disp});
+                      ImageView<std::uint8_t> mask, const GmmParams& p, DepthToDisparity to_disp,
+                      ImageView<const std::uint8_t> hold) {
+  parallel_for_2d_cuda(depth.width, depth.height, kernels::GmmDepthUpdate{depth, model, mask, p, to_disp, hold});
 }
 
 void color_shadow_suppress(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,

@@ -14,6 +14,10 @@
 //    first exceeds background_ratio are "background"; a pixel is foreground when the Gaussian
 //    it fell into is not among them.
 //  - learning_rate 0: classify only (unmatched -> foreground), the model is left unchanged.
+//  - Ours, selective update (not in KB's paper nor in OpenCV's MOG): where the optional hold mask
+//    is nonzero, the frame's rate is held_learning_rate instead (0 by default: classify only).
+//    Without it a person who stands still for ~90 frames (1/300 rate, T = 0.7) becomes
+//    background; see src/matting/README.md, "Selective update".
 // Loop range: every pixel of the frame; no neighbours, so no border policy.
 #include <cstdint>
 
@@ -139,17 +143,25 @@ T3D_HD inline std::uint8_t gmm_pixel(G* g, const float* x, const GmmParams& p) {
   return hit >= n_bg ? 255 : 0;
 }
 
+// The parameters of pixel (x, y): p, or p at its held rate where hold (if given) is nonzero.
+T3D_HD inline GmmParams params_at(const GmmParams& p, ImageView<const std::uint8_t> hold, int x, int y) {
+  GmmParams q = p;
+  if (!hold.empty() && hold(x, y) != 0) q.learning_rate = p.held_learning_rate;
+  return q;
+}
+
 // Colour mixture: model holds K Gaussians per pixel at (x*K .. x*K+K-1, y).
 struct GmmRgbUpdate {
   ImageView<const Rgb8> color;
   ImageView<GaussRgb> model;
   ImageView<std::uint8_t> mask;  // 255 foreground, 0 background
   GmmParams p;
+  ImageView<const std::uint8_t> hold;  // optional (empty: every pixel at p.learning_rate)
 
   T3D_HD void operator()(int x, int y) const {
     const Rgb8 c = color(x, y);
     const float px[3] = {float(c.r), float(c.g), float(c.b)};
-    mask(x, y) = gmm_pixel<3>(model.row(y) + x * p.nmixtures, px, p);
+    mask(x, y) = gmm_pixel<3>(model.row(y) + x * p.nmixtures, px, params_at(p, hold, x, y));
   }
 };
 
@@ -161,6 +173,7 @@ struct GmmDepthUpdate {
   ImageView<std::uint8_t> mask;
   GmmParams p;
   DepthToDisparity to_disp;
+  ImageView<const std::uint8_t> hold;  // optional, as in GmmRgbUpdate
 
   T3D_HD void operator()(int x, int y) const {
     const std::uint16_t raw = depth(x, y);
@@ -169,7 +182,7 @@ struct GmmDepthUpdate {
       return;
     }
     const float v[1] = {to_disp(raw)};
-    mask(x, y) = gmm_pixel<1>(model.row(y) + x * p.nmixtures, v, p);
+    mask(x, y) = gmm_pixel<1>(model.row(y) + x * p.nmixtures, v, params_at(p, hold, x, y));
   }
 };
 
