@@ -18,10 +18,26 @@ namespace {
 using namespace t3d;
 
 struct EvalMatteArgs {
-  std::string in, methods, json, backend = "cpu";
+  std::string in, methods, json, backend = "cpu", windows;
   int frames = 0, background_frames = -1;
   bool force = false;
 };
+
+// "A-B,C-D" -> {{A, B}, {C, D}} (ascending, disjoint, A <= B).
+std::vector<std::pair<int, int>> parse_windows(const std::string& text) {
+  std::vector<std::pair<int, int>> w;
+  for (const std::string& item : io::split_list(text)) {
+    std::istringstream in(item);
+    int a = -1, b = -1;
+    char dash = 0;
+    if (!(in >> a >> dash >> b) || dash != '-' || !in.eof() || a < 0 || b < a ||
+        (!w.empty() && a <= w.back().second + 1))
+      throw UsageError("--windows: '" + item + "' is not FIRST-LAST after the previous window (ascending, "
+                       "disjoint, with a gap)");
+    w.push_back({a, b});
+  }
+  return w;
+}
 
 void run_eval_matte(const EvalMatteArgs& a) {
   eval::MatteEvalOptions o;
@@ -32,6 +48,7 @@ void run_eval_matte(const EvalMatteArgs& a) {
   o.max_frames = a.frames;
   if (a.background_frames < -1) throw UsageError("--background-frames must be >= 0");
   o.foreground.background_frames = a.background_frames;
+  o.windows = parse_windows(a.windows);
   auto reader = io::open_sequence(a.in);
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
   tools::Progress progress("eval matte", n);
@@ -39,7 +56,8 @@ void run_eval_matte(const EvalMatteArgs& a) {
   progress.finish();
   result["options"] = {{"methods", a.methods.empty() ? "all" : a.methods},
                        {"backend", a.backend},
-                       {"frames", a.frames}};
+                       {"frames", a.frames},
+                       {"windows", o.windows}};
   eval::write_result_json(a.json, result, a.force);
   tools::info("eval matte: wrote " + a.json);
 }
@@ -54,6 +72,9 @@ void setup_eval_matte(CLI::App& sub) {
   sub.add_option("--frames", a->frames, "evaluate only the first N frames (0: all)");
   sub.add_option("--background-frames", a->background_frames,
                  "background-only leading frames (default: the sequence's; composites have none)");
+  sub.add_option("--windows", a->windows,
+                 "score only these frame ranges, FIRST-LAST,...; the methods start afresh 2 frames before "
+                 "each (default: every frame after the background frames)");
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_matte(*a); });
 }

@@ -15,7 +15,11 @@ void setup(CLI::App& app) {
   app.add_option("--out", o->out, "output folder (replaced when it exists)")->required();
   app.add_option("--data", *d, "shared data folder (default: $TELE3D_DATA or ../shared/data)");
   app.add_option("--gpu-results", *g, "folder of Google Benchmark JSONs from a CUDA machine (default: <out>/../gpu)");
-  app.add_option("--scored-frames", o->scored_frames, "person frames per video (default 12, --quick 8)");
+  app.add_option("--scored-frames", o->scored_frames, "person frames per video (default: windows 24, entry 12; --quick 8)");
+  app.add_option("--protocol", o->protocol,
+                 "windows (default: the presets as they are, windows over the whole sequence) | entry (the "
+                 "person's entry at twice the preset's speed, the fastest motion)")
+      ->check(CLI::IsMember({"windows", "entry"}));
   app.add_flag("--quick", o->quick, "actor-1 and one composite only");
   auto m = std::make_shared<std::string>();
   app.add_option("--methods", *m, "metric table's methods, comma-separated (default: all; both closed-form baselines always)");

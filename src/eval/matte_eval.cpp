@@ -50,10 +50,22 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
   // No matting on this trimap can do better than its MAD and (roughly) its dtSSD, which come from
   // known pixels labelled wrongly and from the band moving between frames.
   Accum oracle;
-  int evaluated = 0;
+  int evaluated = 0, matted = 0;
+  auto scored = [&](int i) {
+    if (options.windows.empty()) return i >= bg;
+    for (const auto& w : options.windows)
+      if (i >= w.first && i <= w.second) return true;
+    return false;
+  };
+  auto matted_frame = [&](int i) {
+    if (options.windows.empty() || i < bg) return true;
+    for (const auto& w : options.windows)
+      if (i >= w.first - options.warmup && i <= w.second + 1) return true;
+    return false;
+  };
 
   auto score = [&](std::size_t m, const MatteOutput& o) {
-    if (o.index < bg) return;
+    if (o.index < bg || !scored(o.index)) return;
     const cv::Mat a = as_mat(o.alpha), &g = gt_alpha.at(o.index), &t = trimaps.at(o.index);
     Accum& s = acc[m];
     const MatteErrors e = matte_errors(a, g, t);
@@ -73,7 +85,12 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
   };
   auto consume = [&](const matting::ForegroundResult& dev) {
     const matting::ForegroundResult r = dev.to(Device::CPU);
-    if (!r.background_frame) {
+    if (!matted_frame(r.index)) {
+      raw.erase(r.index);
+      return;
+    }
+    if (!r.background_frame) ++matted;
+    if (!r.background_frame && scored(r.index)) {
       auto gt = reader.ground_truth(r.index);
       if (!gt || gt->alpha.empty()) throw InputError(info.path, "has no ground-truth alpha for frame " +
                                                                     std::to_string(r.index));
@@ -98,6 +115,11 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
     const Frame& f = raw.at(r.index);
     for (std::size_t m = 0; m < methods.size(); ++m)
       for (const auto& o : methods[m]->push(f, r)) score(m, o);
+    // The window ends here: the methods finish it (temporal matting solves its last frame and
+    // starts afresh), while the ground truth of its frames is still kept.
+    if (!r.background_frame && !options.windows.empty() && !matted_frame(r.index + 1))
+      for (std::size_t m = 0; m < methods.size(); ++m)
+        for (const auto& o : methods[m]->flush()) score(m, o);
     raw.erase(r.index);
     // Every method has given its alpha of frames older than this (latency <= 2 frames).
     gt_alpha.erase(gt_alpha.begin(), gt_alpha.lower_bound(r.index - 3));
@@ -129,7 +151,7 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
                               {"mse_unknown", s.mse_u / n}, {"f_measure", s.f / n},
                               {"recall", s.recall / n}, {"precision", s.precision / n},
                               {"pwc", s.pwc / n}, {"frames", s.n},
-                              {"ms_per_frame", methods[m]->total_ms() / std::max(1, evaluated)}};
+                              {"ms_per_frame", methods[m]->total_ms() / std::max(1, matted)}};
   }
   j["trimap_oracle"] = {{"mad", oracle.mad / std::max(1, oracle.n)},
                         {"mse", oracle.mse / std::max(1, oracle.n)},

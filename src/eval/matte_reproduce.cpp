@@ -39,9 +39,17 @@ using json = nlohmann::json;
 
 namespace {
 
-// The person of actor-N enters at frame ~44 with 30 background frames at speed 2 (measured on
-// the ground-truth alpha of actor-1); the sequences end `scored` frames later.
+// Protocol "entry" (sessions 1-14): actor-N with 30 background frames at twice its preset's speed,
+// scored from the person's entry (frame ~44, measured on actor-1's ground-truth alpha) for
+// `scored` frames: the walk-in alone, the fastest motion of the script (~7 px per frame at the
+// silhouette). Protocol "windows" (default): the presets as they are (500 frames, 60 background
+// frames, the preset's speed) scored in windows spread over the frames with the person in view:
+// walking, waving, turning, sitting (median ~0.8 px per frame). Composites: 30 background frames.
 constexpr int kBackgroundFrames = 30, kPersonEnters = 44, kCompositeEnters = 36;
+// Windows protocol: frames per window (quick: 4) and the composite's motion, the composite
+// preset's own (0.4 of the width in 60 frames; entry protocol: ~0.024 per frame).
+constexpr int kWindowFrames = 6, kQuickWindowFrames = 4;
+constexpr double kCompositeStep = 0.4 / 59;
 
 struct SeqSpec {
   std::string name, scene;
@@ -49,6 +57,7 @@ struct SeqSpec {
   std::map<std::string, std::string> params;
   std::string background, foreground, alpha;  // composites: input paths
   int background_frame = 0;
+  int background_frames = kBackgroundFrames;  // background-only leading frames
 };
 
 // An alpha image of 16 or 8 bits (first channel) in [0, 1] (as `tele3d synth` reads it).
@@ -80,14 +89,22 @@ std::unique_ptr<synth::SequenceGenerator> generator(const SeqSpec& s) {
   return synth::make_composite(std::move(in), g);
 }
 
-std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) {
+std::vector<SeqSpec> sequences(bool quick, bool windows, int scored, const std::string& data) {
   std::vector<SeqSpec> s;
   const int actors = quick ? 1 : 7;
   for (int i = 1; i <= actors; ++i) {
-    // Twice each preset's own speed (so actor-6, the fast-motion preset, stays 3x the others).
     const std::string name = "actor-" + std::to_string(i);
+    const synth::PresetInfo& preset = *synth::find_preset(name);
+    if (windows) {
+      int bg = kBackgroundFrames;
+      for (const synth::ParamSpec& p : preset.params)
+        if (p.name == "background_frames") bg = int(p.value);
+      s.push_back({name, name, preset.default_frames, {}, "", "", "", 0, bg});
+      continue;
+    }
+    // Twice each preset's own speed (so actor-6, the fast-motion preset, stays 3x the others).
     double speed = 1;
-    for (const synth::ParamSpec& p : synth::find_preset(name)->params)
+    for (const synth::ParamSpec& p : preset.params)
       if (p.name == "speed") speed = p.value;
     s.push_back({name, name, kPersonEnters + scored,
                  {{"background_frames", std::to_string(kBackgroundFrames)}, {"speed", std::to_string(2 * speed)}},
@@ -95,22 +112,47 @@ std::vector<SeqSpec> sequences(bool quick, int scored, const std::string& data) 
   }
   // Composites (no background frames of their own): the foreground starts off-screen, is
   // outside the image for the first 30 frames (the background-learning phase, passed to the
-  // pipeline) and moves in; `scored` frames with it in view follow (~0.024 width per frame).
+  // pipeline) and moves in at kCompositeEnters; windows: it crosses the image (its centre from
+  // -0.15 to 1.15 of the width); entry: `scored` frames with it in view follow (~0.024 width per frame).
   const std::string m = data + "/matting/alphamatting_lowres";
-  const int cf = kCompositeEnters + scored;
-  auto xs = [&](double x_enter) {  // x0, x1 so that the centre is at x_enter at kCompositeEnters
-    const double step = (x_enter + 1.0) / kCompositeEnters;  // from x0 = -1 (the lowest allowed)
-    return std::make_pair(std::to_string(x_enter - step * kCompositeEnters),
-                          std::to_string(x_enter - step * kCompositeEnters + step * (cf - 1)));
-  };
-  const auto a = xs(-0.15);
-  s.push_back({"composite-gt01", "composite", cf, {{"x0", a.first}, {"x1", a.second}},
+  const double x_enter = -0.15;
+  const double step = windows ? kCompositeStep : (x_enter + 1.0) / kCompositeEnters;  // entry: from x0 = -1
+  const int cf = windows ? kCompositeEnters + int(1.3 / step) : kCompositeEnters + scored;
+  const std::string x0 = std::to_string(x_enter - step * kCompositeEnters),
+                    x1 = std::to_string(x_enter - step * kCompositeEnters + step * (cf - 1));
+  s.push_back({"composite-gt01", "composite", cf, {{"x0", x0}, {"x1", x1}},
                data + "/real/tum_office", m + "/input/GT01.png", m + "/gt/GT01.png", 0});
   if (!quick)
     s.push_back({"composite-gt04", "composite", cf,
-                 {{"x0", a.first}, {"x1", a.second}, {"y0", "0.5"}, {"y1", "0.6"}, {"depth", "1.5"}},
+                 {{"x0", x0}, {"x1", x1}, {"y0", "0.5"}, {"y1", "0.6"}, {"depth", "1.5"}},
                  data + "/synthetic/icl_livingroom", m + "/input/GT04.png", m + "/gt/GT04.png", 0});
   return s;
+}
+
+// `count` windows of `len` frames spread evenly over the frames after `bg` whose ground-truth
+// alpha covers at least 1 % of the image (the person or foreground in view).
+std::vector<std::pair<int, int>> spread_windows(io::SequenceReader& seq, int bg, int count, int len) {
+  int first = -1, last = -1;
+  for (int i = bg; i < seq.info().frames; ++i) {
+    const auto gt = seq.ground_truth(i);
+    if (!gt || gt->alpha.empty()) continue;
+    double sum = 0;
+    for (std::size_t k = 0; k < gt->alpha.size(); ++k) sum += gt->alpha.data()[k];
+    if (sum >= 0.01 * double(gt->alpha.size())) {
+      if (first < 0) first = i;
+      last = i;
+    }
+  }
+  std::vector<std::pair<int, int>> w;
+  if (first < 0 || last - first + 1 < len) return w;
+  // Windows start after the warm-up frames (MatteEvalOptions::warmup), all in view.
+  first = std::min(first + 2, last - len + 1);
+  for (int k = 0; k < count; ++k) {
+    const int start = count == 1 ? first : first + int(std::lround(double(k) * (last - len + 1 - first) / (count - 1)));
+    if (!w.empty() && start <= w.back().second) continue;
+    w.push_back({start, start + len - 1});
+  }
+  return w;
 }
 
 // Levin's exact per-frame solve (one sparse Cholesky per frame, CPU), beside `closed-form`, the
@@ -202,12 +244,12 @@ struct Run {
 };
 
 Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, int from, int to,
-                Fusion fusion, bool time_stages) {
+                Fusion fusion, bool time_stages, int background_frames) {
   Run run;
   matting::ForegroundOptions fo;
   fo.trimap.fusion = fusion;
   fo.time_stages = time_stages;
-  fo.background_frames = kBackgroundFrames;
+  fo.background_frames = background_frames;
   matting::ForegroundPipeline pipeline(seq.info(), fo);
   std::vector<std::unique_ptr<MatteMethod>> ms;
   for (const auto& n : names) ms.push_back(make_matte_method(n, Device::CPU));
@@ -249,6 +291,29 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
 
 std::string fmt(double v, int prec = 3) { return format_significant(v, prec); }
 
+std::string protocol_text(bool windows, int count, int len,
+                          const std::map<std::string, std::vector<std::pair<int, int>>>& scored) {
+  std::ostringstream t;
+  if (!windows) {
+    t << "Protocol `entry`: actor-N with `--param background_frames=30` and `--param speed=` twice the "
+         "preset's (2; actor-6: 6), scored from the person's entry (frame ~" << kPersonEnters
+      << "): the walk-in alone, the script's fastest motion; composites: 30 background frames, "
+         "~0.024 of the width per frame. Every frame after the background frames is scored.";
+    return t.str();
+  }
+  t << "Protocol `windows`: the actor presets as they are (500 frames, 60 background frames, the "
+       "preset's speed); composites: 30 background frames, the composite preset's motion ("
+    << fmt(kCompositeStep, 3) << " of the width per frame). Scored: " << count << " windows of " << len
+    << " consecutive frames spread over the frames with the foreground in view; the methods start "
+       "afresh 2 frames before each window. Windows:";
+  for (const auto& [name, ws] : scored) {
+    t << " " << name;
+    for (const auto& w : ws) t << " " << w.first << "-" << w.second;
+    t << ";";
+  }
+  return t.str();
+}
+
 }  // namespace
 
 json reproduce_matte(const ReproduceMatteOptions& opt) {
@@ -256,7 +321,12 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
   const auto t_start = Clock::now();
   std::string data = opt.data_dir;
   if (data.empty()) data = std::getenv("TELE3D_DATA") ? std::getenv("TELE3D_DATA") : "../shared/data";
-  const int scored = opt.scored_frames > 0 ? opt.scored_frames : (opt.quick ? 8 : 12);
+  const bool windows = opt.protocol == "windows";
+  if (!windows && opt.protocol != "entry")
+    throw UsageError("reproduce matte: --protocol must be windows or entry, not '" + opt.protocol + "'");
+  const int scored = opt.scored_frames > 0 ? opt.scored_frames : (opt.quick ? 8 : windows ? 24 : 12);
+  const int window_len = opt.quick ? kQuickWindowFrames : kWindowFrames;
+  const int window_count = (scored + window_len - 1) / window_len;
   const fs::path gpu_dir = opt.gpu_results.empty() ? opt.out.parent_path() / "gpu" : opt.gpu_results;
   io::OutputDir out(opt.out, true);
   const fs::path work = fs::temp_directory_path() / ("t3d_reproduce_matte_" + std::to_string(::getpid()));
@@ -267,7 +337,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
   } cleanup{work};
 
   // 1. Sequences and the metric table.
-  const auto specs = sequences(opt.quick, scored, data);
+  const auto specs = sequences(opt.quick, windows, scored, data);
+  std::map<std::string, std::vector<std::pair<int, int>>> scored_windows;  // windows protocol
   std::vector<std::string> names = opt.methods.empty() ? methods() : opt.methods;
   for (const std::string cf : {"closed-form", kExactClosedForm})  // the baselines of every ratio
     if (std::find(names.begin(), names.end(), cf) == names.end()) names.push_back(cf);
@@ -280,9 +351,14 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     auto reader = io::open_sequence((work / s.name).string());
     MatteEvalOptions eo;
     eo.methods = names;
-    eo.foreground.background_frames = kBackgroundFrames;
+    eo.foreground.background_frames = s.background_frames;
+    if (windows) {
+      eo.windows = scored_windows[s.name] = spread_windows(*reader, s.background_frames, window_count, window_len);
+      if (eo.windows.empty()) throw InputError(s.name, "has no frames with the foreground in view to score");
+    }
     json r = evaluate_matte(*reader, eo);
-    r["generated"] = {{"scene", s.scene}, {"frames", s.frames}, {"params", s.params}};
+    r["generated"] = {{"scene", s.scene}, {"frames", s.frames}, {"params", s.params},
+                      {"background_frames", s.background_frames}, {"windows", eo.windows}};
     for (const auto& m : names)
       for (const auto& k : keys) sum[m][k] += r["methods"][m][k].get<double>();
     metrics["sequences"][s.name] = r;
@@ -328,6 +404,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
        << (opt.quick ? " --quick" : "") << " --metrics-only` in " << fmt(secs, 4)
        << " s; ratios = method / closed-form, MAD / MSE / dtSSD, against the exact solve (Levin's) and the "
        << "block solve (dtSSD target <= 0.7, MAD and MSE <= 1).\n\n"
+       << protocol_text(windows, window_count, window_len, scored_windows) << "\n\n"
        << "| sequence | method | ratios to exact closed-form | ratios to block closed-form | dtSSD | trimap-oracle dtSSD |\n"
        << "|---|---|---|---|---|---|\n";
     auto ratios = [&](const json& v, const json& cf) {
@@ -350,7 +427,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
       md << f.rdbuf();
     }
     md.close();
-    json summary = {{"task", "reproduce_matte"}, {"metrics_only", true}, {"methods", names},
+    json summary = {{"task", "reproduce_matte"}, {"metrics_only", true}, {"protocol", opt.protocol}, {"methods", names},
                     {"scored_frames_per_actor", scored}, {"sequences", specs.size()}, {"seconds", secs}};
     write_result_json(out / "summary.json", summary, true);
     out.commit();
@@ -359,9 +436,13 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
 
   // 2. Table 4.1 and the figures on actor-1 (or the first sequence).
   auto seq = io::open_sequence((work / specs.front().name).string());
-  const int last = seq->info().frames - 2;  // three consecutive frames: last-2 .. last
+  // Three consecutive frames last-2 .. last: the end of the first window (windows protocol) or of
+  // the sequence.
+  const auto& fw = scored_windows[specs.front().name];
+  const int last = windows ? fw.front().second : seq->info().frames - 2;
+  const int fig_bg = specs.front().background_frames;
   const Run ours = run_methods(*seq, {"temporal", "bgsub", "closed-form", "freecam"}, last - 2, last,
-                               Fusion::Adaptive, true);
+                               Fusion::Adaptive, true, fig_bg);
   const matting::StageTimes& st = ours.times;
   const double nf = std::max(1, st.frames);
   Table41Cpu cpu;
@@ -436,7 +517,7 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     for (const auto& [fu, label] : fusions) {
       const Run r = fu == Fusion::Adaptive
                         ? Run{}
-                        : run_methods(*seq, {"temporal"}, last, last, fu, false);
+                        : run_methods(*seq, {"temporal"}, last, last, fu, false, fig_bg);
       const Run& use = fu == Fusion::Adaptive ? ours : r;
       rows.push_back({labelled(u8_bgr(use.mask_color.at(last)), "colour mask"),
                       labelled(u8_bgr(use.mask_depth.at(last)), "depth mask"),
@@ -476,7 +557,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     check("online pipeline (stages 2-4) >= 300 fps on the GPU, " + what, std::isfinite(ms) && 1000.0 / ms >= 300,
           std::isfinite(ms) ? fmt(1000.0 / ms, 4) + " fps" : "not measured on this machine");
   const double secs = std::chrono::duration<double>(Clock::now() - t_start).count();
-  json summary = {{"task", "reproduce_matte"}, {"quick", opt.quick}, {"scored_frames_per_actor", scored},
+  json summary = {{"task", "reproduce_matte"}, {"quick", opt.quick}, {"protocol", opt.protocol},
+                  {"scored_frames_per_actor", scored},
                   {"sequences", specs.size()}, {"checks", checks}, {"seconds", secs}};
   write_result_json(out / "summary.json", summary, true);
   std::ofstream md(out / "summary.md");
@@ -484,10 +566,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
      << "Generated by `tele3d reproduce matte" << (opt.quick ? " --quick" : "") << "` in " << fmt(secs, 4)
      << " s on the CPU. Sequences: ";
   for (const SeqSpec& s : specs) md << s.name << " (" << s.frames << " frames) ";
-  md << "\nactor-N: `--param background_frames=30`, `--param speed=` twice the preset's (2; actor-6: 6), the person in view from frame ~"
-     << kPersonEnters << "; composites: 30 background frames. Modest frame counts so that the run "
-     << "fits in minutes on 2 CPU cores; metrics are averaged over all frames after the background "
-     << "frames.\n\n## Targets\n\n| target | pass | value |\n|---|---|---|\n";
+  md << "\n\n" << protocol_text(windows, window_count, window_len, scored_windows)
+     << "\n\n## Targets\n\n| target | pass | value |\n|---|---|---|\n";
   for (const auto& c : checks)
     md << "| " << c["target"].get<std::string>() << " | " << (c["pass"].get<bool>() ? "yes" : "**no**")
        << " | " << c["value"].get<std::string>() << " |\n";

@@ -24,7 +24,10 @@ struct ReproduceMatteOptions {
   std::filesystem::path gpu_results;  // default: <out>/../gpu
   std::string data_dir;               // default: $TELE3D_DATA or ../shared/data
   bool quick = false;                 // actor-1 and one composite, fewer frames
-  int scored_frames = 0;              // person frames scored per actor (0: 12, quick 8)
+  int scored_frames = 0;              // person frames scored per video (0: windows 24, entry 12; quick 8)
+  // "windows": the presets as they are, scored in windows over the whole sequence; "entry": the
+  // person's entry at twice the preset's speed (the protocol of sessions 1-14). matte_reproduce.cpp.
+  std::string protocol = "windows";
   // Variant studies: the methods of the metric table (empty: the default list) and, with
   // metrics_only, no Table 4.1 / figures; summary.md then lists each method's ratios to
   // closed-form (closed-form is added when missing).
