@@ -87,6 +87,42 @@ TEST_F(CliMatteAlpha, EvalMatteWritesEveryMetricOfEveryMethod) {
   fs::remove(json);
 }
 
+// --windows scores only the windows' frames, and pairs frames for dtSSD only within a window:
+// the result over two windows is the frame-weighted mean of the results of each window alone
+// (per-frame methods, so the restarts between windows change no alpha).
+TEST_F(CliMatteAlpha, EvalMatteWindowsScoreOnlyTheirFrames) {
+  const std::string tag = std::to_string(::getpid());
+  auto eval = [&](const std::string& windows) {
+    const fs::path json = fs::temp_directory_path() / ("t3d_matte_win_" + tag + ".json");
+    fs::remove(json);
+    std::string err;
+    EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub,closed-form --windows " + windows +
+                      " --json " + json.string(), &err), 0) << err;
+    std::ifstream f(json);
+    nlohmann::json j = nlohmann::json::parse(f);
+    fs::remove(json);
+    return j;
+  };
+  const nlohmann::json both = eval("9-11,13-14"), first = eval("9-11"), second = eval("13-14");
+  EXPECT_EQ(both.at("evaluated_frames"), 5);
+  for (const char* m : {"bgsub", "closed-form"}) {
+    const auto& b = both.at("methods").at(m);
+    const auto& w1 = first.at("methods").at(m);
+    const auto& w2 = second.at("methods").at(m);
+    EXPECT_EQ(b.at("frames"), 5) << m;
+    EXPECT_NEAR(b.at("mad").get<double>(), (3 * w1.at("mad").get<double>() + 2 * w2.at("mad").get<double>()) / 5,
+                1e-9) << m;
+    // dtSSD pairs: (9,10), (10,11) in the first window and (13,14) in the second, none across.
+    EXPECT_NEAR(b.at("dtssd").get<double>(),
+                (2 * w1.at("dtssd").get<double>() + w2.at("dtssd").get<double>()) / 3, 1e-9) << m;
+  }
+  const fs::path json = fs::temp_directory_path() / ("t3d_matte_win_bad_" + tag + ".json");
+  for (const char* bad : {"5", "9-8", "9-11,10-12", "a-b", "9-11,12-13"})
+    EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows " + bad + " --json " +
+                  json.string()), 2) << bad;
+  EXPECT_FALSE(fs::exists(json));
+}
+
 TEST_F(CliMatteAlpha, EvalMatteExitCodes) {
   const fs::path json = fs::temp_directory_path() / ("t3d_matte_bad_" + std::to_string(::getpid()) + ".json");
   fs::remove(json);
