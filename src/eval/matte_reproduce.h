@@ -1,7 +1,9 @@
 #pragma once
 // `tele3d reproduce matte`: thesis chapter 4 (sec. 4.6) from generated data alone:
 //  * metrics.json / metrics.csv / metrics.md: tele3d eval matte (matte_eval.h) over actor-1..7 and
-//    two composites (quick: actor-1 and one composite), every method;
+//    two composites (quick: actor-1 and one composite), every method; protocol "windows" (default:
+//    the presets as they are, 4 windows of 6 frames over each whole sequence) or "entry" (the
+//    person's walk-in at twice the preset's speed; sessions 1-14);
 //  * table_4_1.md/json: ms and fps per stage (background modelling, preprocessing, trimap,
 //    matting) measured on the CPU in this run; CUDA columns from Google Benchmark JSON files
 //    (entries */cuda) in --gpu-results, else "not measured on this machine". Matting on CUDA is
