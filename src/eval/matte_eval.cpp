@@ -43,6 +43,14 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
   if (frames <= bg)
     throw InputError(info.path, "has " + std::to_string(frames) + " frames, not more than its " +
                                     std::to_string(bg) + " background frames");
+  for (std::size_t k = 0; k < options.windows.size(); ++k) {
+    const auto& w = options.windows[k];
+    if (w.first < bg || w.second < w.first || w.second >= frames ||
+        (k > 0 && w.first <= options.windows[k - 1].second))
+      throw UsageError("eval matte: window " + std::to_string(w.first) + "-" + std::to_string(w.second) +
+                       " of " + info.path + " must lie in frames " + std::to_string(bg) + "-" +
+                       std::to_string(frames - 1) + " (after the background frames), after the previous window");
+  }
   std::map<int, Frame> raw;                       // frames awaiting their stage 1-3 result
   std::map<int, cv::Mat> gt_alpha, trimaps;       // per index, until every method consumed it
   std::vector<Accum> acc(methods.size());

@@ -117,7 +117,8 @@ TEST_F(CliMatteAlpha, EvalMatteWindowsScoreOnlyTheirFrames) {
                 (2 * w1.at("dtssd").get<double>() + w2.at("dtssd").get<double>()) / 3, 1e-9) << m;
   }
   const fs::path json = fs::temp_directory_path() / ("t3d_matte_win_bad_" + tag + ".json");
-  for (const char* bad : {"5", "9-8", "9-11,10-12", "a-b", "9-11,12-13"})
+  // Malformed ranges, and ranges outside frames 8-14 (the background frames end at 7).
+  for (const char* bad : {"5", "9-8", "9-11,10-12", "a-b", "9-11,12-13", "5-9", "13-15"})
     EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows " + bad + " --json " +
                   json.string()), 2) << bad;
   EXPECT_FALSE(fs::exists(json));
