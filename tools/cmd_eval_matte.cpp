@@ -23,17 +23,15 @@ struct EvalMatteArgs {
   bool force = false;
 };
 
-// "A-B,C-D" -> {{A, B}, {C, D}} (ascending, disjoint, A <= B).
+// "A-B,C-D" -> {{A, B}, {C, D}}; order and range are checked by evaluate_matte.
 std::vector<std::pair<int, int>> parse_windows(const std::string& text) {
   std::vector<std::pair<int, int>> w;
   for (const std::string& item : io::split_list(text)) {
     std::istringstream in(item);
     int a = -1, b = -1;
     char dash = 0;
-    if (!(in >> a >> dash >> b) || dash != '-' || !in.eof() || a < 0 || b < a ||
-        (!w.empty() && a <= w.back().second + 1))
-      throw UsageError("--windows: '" + item + "' is not FIRST-LAST after the previous window (ascending, "
-                       "disjoint, with a gap)");
+    if (!(in >> a >> dash >> b) || dash != '-' || !in.eof())
+      throw UsageError("--windows: '" + item + "' is not FIRST-LAST");
     w.push_back({a, b});
   }
   return w;

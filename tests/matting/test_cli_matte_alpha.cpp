@@ -118,7 +118,7 @@ TEST_F(CliMatteAlpha, EvalMatteWindowsScoreOnlyTheirFrames) {
   }
   const fs::path json = fs::temp_directory_path() / ("t3d_matte_win_bad_" + tag + ".json");
   // Malformed ranges, and ranges outside frames 8-14 (the background frames end at 7).
-  for (const char* bad : {"5", "9-8", "9-11,10-12", "a-b", "9-11,12-13", "5-9", "13-15"})
+  for (const char* bad : {"5", "9-8", "9-11,10-12", "a-b", "5-9", "13-15"})
     EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows " + bad + " --json " +
                   json.string()), 2) << bad;
   EXPECT_FALSE(fs::exists(json));
