@@ -28,6 +28,14 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
   app.add_flag("--color-rescue,!--no-color-rescue", fo.trimap.color_rescue,
                "adaptive fusion away from a depth edge: depth OR colour where the depth lies in front of "
                "the background's (--no-color-rescue: the thesis' depth mask alone)");
+  app.add_option("--camouflage-contrast", fo.trimap.camouflage_contrast,
+                 "adaptive fusion near a depth edge: also the depth mask where the depth interior within "
+                 "--camouflage-radius deviates from the colour background by less than this many levels "
+                 "on average (colour camouflage; 0: off)");
+  app.add_option("--camouflage-radius", fo.trimap.camouflage_radius,
+                 "camouflage test: window radius, px (7: 15x15)");
+  app.add_option("--camouflage-interior", fo.trimap.camouflage_interior,
+                 "camouflage test: measured depth-mask pixels at least this many px inside the mask");
   app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
@@ -70,6 +78,9 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"boundary_kernel", matting::to_string(fo.trimap.boundary_kernel)},
           {"depth_interior_radius", fo.trimap.depth_interior_radius},
           {"color_rescue", fo.trimap.color_rescue},
+          {"camouflage_contrast", fo.trimap.camouflage_contrast},
+          {"camouflage_radius", fo.trimap.camouflage_radius},
+          {"camouflage_interior", fo.trimap.camouflage_interior},
           {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},

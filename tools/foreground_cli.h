@@ -10,7 +10,8 @@
 namespace t3d::tools {
 
 // Adds --edge-search-px, --[no-]vertical-vote, --split-margin-px, --background-shadow-min-px,
-// --boundary-kernel, --depth-interior-radius, --[no-]color-rescue, --depth-ahead-steps,
+// --boundary-kernel, --depth-interior-radius, --[no-]color-rescue, --camouflage-contrast,
+// --camouflage-radius, --camouflage-interior, --depth-ahead-steps,
 // --erode-iterations, --dilate-iterations, --[no-]color-shadow, --color-shadow-beta-lo,
 // --[no-]color-shadow-gate.
 void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,14 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
 
+PartitionOptions global_partition() {
+  PartitionOptions p;
+  p.base_width = 640;  // scaled with the image: the whole image at any size
+  p.base_height = 480;
+  p.max_unknowns = std::numeric_limits<int>::max();
+  return p;
+}
+
 TemporalMattingOptions parse_temporal_options(const std::string& spec) {
   TemporalMattingOptions o;
   for_each_method_option(spec, "temporal", [&](const MethodOption& m) {
@@ -56,10 +65,18 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "feature_blur") o.feature_blur = val() != 0;
     else if (k == "band_union") o.band_union = m.whole();
     else if (k == "passes") o.passes = m.whole();
+    else if (k == "solver" && (m.text == "global" || m.text == "blocks"))
+      o.partition = m.text == "global" ? global_partition() : PartitionOptions{};
+    else if (k == "solver")
+      throw UsageError("matting method '" + spec + "': solver must be global or blocks, got '" + m.text + "'");
+    else if (k == "block_width") o.partition.base_width = m.whole();
+    else if (k == "block_height") o.partition.base_height = m.whole();
+    else if (k == "max_unknowns") o.partition.max_unknowns = m.whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
-                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes)");
+                       "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes, "
+                       "solver, block_width, block_height, max_unknowns)");
   });
   validate(o);
   return o;

@@ -99,6 +99,12 @@ struct TemporalMattingOptions {
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
 
+// The partition of the global solve ("temporal:solver=global"): one block, the whole image, so
+// one system per frame (L3D over all unknowns of the three frames) instead of the thesis' blocks.
+// The CPU solves it like any block; CUDA on every multiprocessor at once (block_matting_cuda.cu).
+// Measured against the blocks in src/matting/README.md ("Global solve").
+PartitionOptions global_partition();
+
 // Options from a method spec "temporal:key=value:key=value" (the keys are the fields above, e.g.
 // "temporal:band_union=0:max_margin=6"; ':' separates them since ',' separates --methods), or
 // "temporal" alone (the defaults). Validated; UsageError naming the spec and the bad option.

@@ -48,6 +48,11 @@ void TrimapOptions::validate() const {
   if (diamond_radius < 1 || diamond_radius > 8) throw UsageError("trimap: diamond_radius must be in 1..8");
   if (erode_iterations < 0 || erode_iterations > 16 || dilate_iterations < 0 || dilate_iterations > 16)
     throw UsageError("trimap: iterations must be in 0..16");
+  if (camouflage_contrast < 0 || camouflage_contrast > 255)
+    throw UsageError("trimap: camouflage_contrast must be in 0..255");
+  if (camouflage_radius < 1 || camouflage_radius > 16) throw UsageError("trimap: camouflage_radius must be in 1..16");
+  if (camouflage_interior < 1 || camouflage_interior > 16)
+    throw UsageError("trimap: camouflage_interior must be in 1..16");
   if (detail_margin < 0 || detail_margin > 16) throw UsageError("trimap: detail_margin must be in 0..16");
   if (detail_contrast < 0 || detail_contrast > 255)
     throw UsageError("trimap: detail_contrast must be in 0..255");
@@ -94,24 +99,29 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   const bool adaptive = opt_.fusion == Fusion::Adaptive;
   const bool interior = adaptive && opt_.depth_interior_radius > 0;
   const bool rescue = adaptive && opt_.color_rescue && evidence.ahead != nullptr;
+  const bool camo = adaptive && opt_.camouflage_contrast > 0 && evidence.color_deviation != nullptr;
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
-                 opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0};
+                 opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0,
+                 camo ? opt_.camouflage_contrast : 0, opt_.camouflage_radius};
   if (adaptive)
     mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
     boundary_.set_zero();
-  if (interior) {
+  if (interior || camo) {
     const Image<std::uint8_t>* measured = &mask_depth;
     if (evidence.nmd_class) {
       measured_.resize(w, h, d);
       measured_mask(mask_depth.view(), evidence.nmd_class->view(), measured_.view(), d);
       measured = &measured_;
     }
-    morph(*measured, interior_, opt_.depth_interior_radius, false, 1);  // 3x3 cross
+    if (interior) morph(*measured, interior_, opt_.depth_interior_radius, false, 1);  // 3x3 cross
+    if (camo) morph(*measured, camo_interior_, opt_.camouflage_interior, false, 1);
   }
   fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(),
              interior ? interior_.cview() : ImageView<const std::uint8_t>{},
-             rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
+             rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{},
+             camo ? evidence.color_deviation->cview() : ImageView<const std::uint8_t>{},
+             camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
   morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
   morph(mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
   if (opt_.detail_margin > 0 && evidence.color_deviation) {

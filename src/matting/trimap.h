@@ -33,6 +33,13 @@ struct TrimapOptions {
   // Away from it, the depth mask OR colour foreground whose depth lies in front of the
   // background's (BackgroundModel's depth-ahead mask):
   bool color_rescue = true;
+  // Near it, also the depth mask where the colour is camouflaged (mask_impl.h FuseMasks): the
+  // measured depth-mask pixels at least camouflage_interior px inside it (3x3-cross erosions)
+  // within camouflage_radius (Chebyshev) deviate from the colour background model by less than
+  // camouflage_contrast levels on average. Needs the colour deviation (TrimapEvidence); 0 = off.
+  int camouflage_contrast = 45;      // [0, 255] levels
+  int camouflage_radius = 7;         // [1, 16] px: 15x15
+  int camouflage_interior = 4;       // [1, 16] px
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background
@@ -81,7 +88,7 @@ class TrimapGenerator {
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, measured_, interior_, eroded_, dilated_, scratch_, coarse_, gaps_;
+  Image<std::uint8_t> boundary_, measured_, interior_, camo_interior_, eroded_, dilated_, scratch_, coarse_, gaps_;
 };
 
 }  // namespace t3d::matting

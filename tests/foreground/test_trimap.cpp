@@ -302,6 +302,71 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
   EXPECT_EQ(mask.to(Device::CPU)(50, 4), 0);
 }
 
+TEST_P(TrimapTest, CamouflageTakesTheDepthRimWhereColourCannotDecide) {
+  // Depth: a rectangle; colour: the same rectangle 2 px narrower on each side (the colour mask
+  // misses the person's rim). The person's colour deviates from the background model by 10
+  // levels on its left half (camouflage) and by 100 on its right half. Reference: FuseMasks'
+  // rule, with the camouflage interior (4 erosions by the 3x3 cross, clamped borders = every
+  // pixel within L1 distance 4 in the depth mask) and the window mean computed by brute force.
+  const int W = 64, H = 44;
+  const auto d = rect(W, H, 12, 10, 50, 34);
+  const auto c = rect(W, H, 14, 12, 48, 32);
+  Image<std::uint8_t> dev(W, H, std::uint8_t(0));
+  for (int y = 10; y <= 34; ++y)
+    for (int x = 12; x <= 50; ++x) dev(x, y) = x < 31 ? 10 : 100;
+  auto in_d = [&](int x, int y) { return d(std::clamp(x, 0, W - 1), std::clamp(y, 0, H - 1)) != 0; };
+  auto interior = [&](int x, int y) {
+    for (int dy = -4; dy <= 4; ++dy)
+      for (int dx = -4 + std::abs(dy); dx <= 4 - std::abs(dy); ++dx)
+        if (!in_d(x + dx, y + dy)) return false;
+    return true;
+  };
+  auto camouflaged = [&](int x, int y, int contrast) {
+    int n = 0, sum = 0;
+    for (int yy = std::max(0, y - 7); yy <= std::min(H - 1, y + 7); ++yy)
+      for (int xx = std::max(0, x - 7); xx <= std::min(W - 1, x + 7); ++xx)
+        if (interior(xx, yy)) ++n, sum += dev(xx, yy);
+    return n > 0 && sum < contrast * n;
+  };
+  auto near_edge = [&](int x, int y) {
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !d(xx, yy)) continue;
+        if ((xx == 12 || xx == 50 || yy == 10 || yy == 34) && dx * dx + dy * dy < 25) return true;
+      }
+    return false;
+  };
+  const auto dd = on_device(dev);
+  for (int contrast : {45, 0}) {
+    TrimapOptions o;
+    o.depth_interior_radius = 0;  // isolate the camouflage rule
+    o.detail_margin = 0;
+    o.camouflage_contrast = contrast;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    gen.process(on_device(c), on_device(d), mask, trimap, {nullptr, nullptr, &dd});
+    const auto hm = mask.to(Device::CPU);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool cc = c(x, y) != 0, dm = d(x, y) != 0;
+        const bool want = near_edge(x, y) ? (cc || (contrast > 0 && dm && camouflaged(x, y, contrast))) : dm;
+        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " contrast " << contrast;
+      }
+    // The properties: the camouflaged left rim comes from the depth mask, the right rim, where
+    // the colour stands out, stays the colour mask's; with the rule off neither.
+    EXPECT_EQ(hm(12, 22) != 0, contrast > 0);
+    EXPECT_EQ(hm(13, 22) != 0, contrast > 0);
+    EXPECT_EQ(hm(50, 22), 0);
+    EXPECT_EQ(hm(49, 22), 0);
+  }
+  // Without the colour deviation the rule is off.
+  TrimapGenerator gen{[] { TrimapOptions o; o.depth_interior_radius = 0; return o; }()};
+  Image<std::uint8_t> mask, trimap;
+  gen.process(on_device(c), on_device(d), mask, trimap);
+  EXPECT_EQ(mask.to(Device::CPU)(12, 22), 0);
+}
+
 TEST_P(TrimapTest, TwoDiamondStepsAreOneDiamondOfTwiceTheRadius) {
   // Random blobs away from the border; erosion/dilation by the 5x5 diamond twice equals the
   // L1 ball of radius 4 (Minkowski sum of diamonds), computed by brute force.
@@ -525,21 +590,23 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
   struct Mode {
     Fusion f;
     BoundaryKernel kernel;
-    int interior;
+    int interior, camouflage;  // camouflage contrast: the deviation's window means straddle 12
   };
-  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1},
-                        {Fusion::Union, BoundaryKernel::Symmetric, 1},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0},
-                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 1},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 0}};
-  for (const auto& [f, kernel, interior] : modes) {
+  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1, 45},
+                        {Fusion::Union, BoundaryKernel::Symmetric, 1, 45},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1, 45},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2, 12},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0, 0},
+                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1, 12},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 1, 12},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 0, 45}};
+  for (const auto& [f, kernel, interior, camouflage] : modes) {
     TrimapOptions o;
     o.fusion = f;
     o.boundary_kernel = kernel;
     o.depth_interior_radius = interior;
+    o.camouflage_contrast = camouflage;
+    o.camouflage_interior = 1;  // the random depth mask has few pixels 4 px inside
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
     ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img});

@@ -131,6 +131,39 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
   EXPECT_LT(worst_against_dense_solve(plan, f, p, x), 1e-5);
 }
 
+// The global solve (solver=global: one block, the whole image, one system per frame; on CUDA the
+// tiled enumeration and the grid-wide CG) against the dense solve of that system.
+TEST_P(BlockSolver, GlobalSolveMatchesDenseSolve) {
+  const Seq s = noisy_sequence(32, 24, 4.f);
+  TemporalMattingOptions o;
+  o.partition = global_partition();
+  o.max_iter = 5000;
+  o.tol = 1e-13;
+  o.feature_blur = false;
+  o.band_union = kBandUnionOff;
+  TemporalMatting tm(o);
+  Image<Rgb8> c[3];
+  Image<std::uint8_t> t[3];
+  for (int i = 0; i < 3; ++i) {
+    c[i] = on_device(s.f[i].color);
+    t[i] = on_device(s.f[i].trimap);
+  }
+  tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
+  ASSERT_EQ(tm.last_plan().blocks.size(), 1u);
+  const BlockDesc& b = tm.last_plan().blocks[0];
+  EXPECT_EQ(b.ew, 32);
+  EXPECT_EQ(b.eh, 24);
+  const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
+                                               s.f[2].trimap.cview()};
+  const BlockPlan plan = build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, plan_options(o, Device::CPU));
+  const Frames f = host_frames(s);
+  SolveParams p;
+  p.eps = o.epsilon;
+  p.lambda = o.lambda;
+  fill_mk_table(p, o.sigma);
+  EXPECT_LT(worst_against_dense_solve(plan, f, p, tm.last_solution()), 1e-5);
+}
+
 // The CPU's CG on factored window records (the CUDA default) solves the same systems: against the
 // dense oracle built from the dense records.
 TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
@@ -247,6 +280,33 @@ TEST(BlockSolverParity, CpuAndCudaAgree) {
   std::printf("temporal matting CPU/CUDA max |dalpha| = %.3g, max |dx| over %zu variables = %.3g "
               "(CG iterations %d / %d)\n", worst, x_cpu.size(), worst_x, cpu_tm.stats().max_iterations,
               gpu_tm.stats().max_iterations);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(worst_x, 1e-4);
+}
+
+// The global solve on both backends over two frames in sequence (warm start and the pull towards
+// the previous alpha), at a size where the grid-wide CG runs on many thread blocks.
+TEST(BlockSolverParity, GlobalSolveAgreesWithTheCpu) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  const Seq s = noisy_sequence(160, 120, 6.f);
+  TemporalMattingOptions o;
+  o.partition = global_partition();
+  TemporalMatting cpu_tm(o), gpu_tm(o);
+  auto run = [&](TemporalMatting& tm, Device d) {
+    tm.process({}, {&s.f[0].color, &s.f[0].trimap}, {&s.f[1].color, &s.f[1].trimap}, d);
+    return tm.process({&s.f[0].color, &s.f[0].trimap}, {&s.f[1].color, &s.f[1].trimap},
+                      {&s.f[2].color, &s.f[2].trimap}, d).to(Device::CPU);
+  };
+  const Image<float> a_cpu = run(cpu_tm, Device::CPU), a_gpu = run(gpu_tm, Device::CUDA);
+  float worst = 0;
+  for (std::size_t i = 0; i < a_cpu.size(); ++i) worst = std::max(worst, std::abs(a_cpu.data()[i] - a_gpu.data()[i]));
+  const std::vector<double> x_cpu = cpu_tm.last_solution(), x_gpu = gpu_tm.last_solution();
+  ASSERT_EQ(x_cpu.size(), x_gpu.size());
+  ASSERT_EQ(x_cpu.size(), std::size_t(3 * 160 * 120));
+  double worst_x = 0;
+  for (std::size_t i = 0; i < x_cpu.size(); ++i) worst_x = std::max(worst_x, std::abs(x_cpu[i] - x_gpu[i]));
+  std::printf("global solve CPU/CUDA max |dalpha| = %.3g, max |dx| = %.3g (CG iterations %d / %d)\n", worst,
+              worst_x, cpu_tm.stats().max_iterations, gpu_tm.stats().max_iterations);
   EXPECT_LT(worst, 1e-4);
   EXPECT_LT(worst_x, 1e-4);
 }

@@ -28,12 +28,29 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(o.margin, d.margin);
   EXPECT_EQ(o.max_iter, d.max_iter);
   EXPECT_EQ(o.neighbours, d.neighbours);
+  // The partition (thesis 4.5.2) of the ablations: one block over the whole image, for example.
+  const TemporalMattingOptions p =
+      parse_temporal_options("temporal:block_width=640:block_height=480:max_unknowns=1000000");
+  EXPECT_EQ(p.partition.base_width, 640);
+  EXPECT_EQ(p.partition.base_height, 480);
+  EXPECT_EQ(p.partition.max_unknowns, 1000000);
+  EXPECT_EQ(d.partition.base_width, 32);
+  EXPECT_EQ(d.partition.max_unknowns, 100);
+  // solver=global: one block over the image at any size; solver=blocks: the thesis' partition.
+  const TemporalMattingOptions g = parse_temporal_options("temporal:solver=global");
+  int bw = 0, bh = 0;
+  scaled_block_size(1280, 960, g.partition, bw, bh);
+  EXPECT_EQ(bw, 1280);
+  EXPECT_EQ(bh, 960);
+  EXPECT_GT(g.partition.max_unknowns, 1280 * 960 * 3);
+  EXPECT_EQ(parse_temporal_options("temporal:solver=global:solver=blocks").partition.max_unknowns, 100);
 }
 
 TEST(TemporalOptions, BadSpecsAreUsageErrors) {
   for (const char* spec : {"closed-form", "temporalx", "temporal:band_union", "temporal:band_union=zero",
                            "temporal:tol=1e-5x", "temporal:no_such_key=1", "temporal:neighbours=9",
-                           "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5"})
+                           "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5",
+                           "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
 

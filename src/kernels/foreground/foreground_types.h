@@ -130,6 +130,11 @@ struct FusionParams {
   // Ours (adaptive only; 0 = the thesis' rule, see mask_impl.h FuseMasks):
   int depth_interior;   // 1: near a depth boundary, colour OR the eroded depth mask
   int color_rescue;     // 1: away from it, depth OR (colour AND depth ahead of the background)
+  // > 0: near a depth boundary, also the depth mask where the colour is camouflaged: the mean
+  // colour deviation from the background model of the camouflage-interior pixels within
+  // camo_radius (Chebyshev) is below camo_contrast levels (0 = off).
+  int camo_contrast;
+  int camo_radius;      // window (2r+1)^2 of the camouflage test (7 -> 15x15)
 };
 
 }  // namespace t3d

@@ -79,12 +79,36 @@ struct MaskBoundary {
 //    front of the background model's (DepthAheadMask): a hand on the wall, whose depth the depth
 //    mask cannot separate from the wall's, is kept by its colour, while colour-only foreground
 //    with the background's own depth (cast shadows, lighting) stays background.
+//  - camouflage (p.camo_contrast > 0): near a boundary, also the depth mask where colour cannot
+//    place the edge: the pixels of `camo_interior` (measured depth well inside the depth mask,
+//    eroded by TrimapGenerator) within camo_radius differ from the background model by less than
+//    camo_contrast levels on average (`deviation`, max over channels of |I - mu|). There the
+//    person's colour is the wall's (actor-2's clothing), the colour mask misses the person's rim,
+//    and the depth mask's edge is the better guess; where the person's colour stands out, the
+//    colour mask keeps deciding (it places the edge to the pixel, the depth edge only to 1-2 px).
+//    Integer sums: byte-exact on both backends.
 struct FuseMasks {
   ImageView<const std::uint8_t> color, depth, boundary;
   ImageView<const std::uint8_t> depth_interior;  // read with p.depth_interior
   ImageView<const std::uint8_t> ahead;           // read with p.color_rescue
+  ImageView<const std::uint8_t> deviation, camo_interior;  // read with p.camo_contrast > 0
   ImageView<std::uint8_t> out;
   FusionParams p;
+
+  // Mean deviation of the camouflage-interior pixels of the window below p.camo_contrast.
+  T3D_HD bool camouflaged(int x, int y) const {
+    const int r = p.camo_radius;
+    int count = 0, sum = 0;
+    for (int yy = y - r; yy <= y + r; ++yy) {
+      if (yy < 0 || yy >= camo_interior.height) continue;
+      for (int xx = x - r; xx <= x + r; ++xx) {
+        if (xx < 0 || xx >= camo_interior.width || camo_interior(xx, yy) == 0) continue;
+        ++count;
+        sum += deviation(xx, yy);
+      }
+    }
+    return count > 0 && sum < p.camo_contrast * count;
+  }
 
   T3D_HD void operator()(int x, int y) const {
     const bool c = color(x, y) != 0, d = depth(x, y) != 0;
@@ -109,7 +133,8 @@ struct FuseMasks {
         }
       }
       if (near)
-        v = c || (p.depth_interior && depth_interior(x, y) != 0);
+        v = c || (p.depth_interior && depth_interior(x, y) != 0) ||
+            (p.camo_contrast > 0 && d && camouflaged(x, y));
       else
         v = d || (p.color_rescue && c && ahead(x, y) != 0);
     }

@@ -29,6 +29,8 @@
 // blocks, cluster barriers, and the block sums combined through distributed shared memory. It cuts
 // the slowest block's time (H200: 1.60 -> 0.98 ms) but the frame gains only 1-3 %, as the other
 // blocks then fill the time (results/gpu, 67af400). Off by default.
+// A plan of one block over the whole image (the global solve, temporal:solver=global) runs on
+// every multiprocessor at once: a cooperative launch of the same CG with grid barriers (GridTeam).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -121,6 +123,42 @@ struct ClusterTeam {
       for (int q = 0; q < size; ++q) t += root[(site * kMaxCluster + q) * 3 + k];
       v[k] = t;
     }
+  }
+};
+
+// All thread blocks of a cooperative launch on one system (the global solve: a plan of one
+// block over the whole image, is_image_system). Barriers are grid barriers; each sum goes to the
+// thread block's slot in `partials` (global memory, kSumSites x gridDim.x x 3 doubles), and after
+// the barrier warp 0 of every thread block adds the slots in the same order (lane-strided, then a
+// shuffle tree), so all thread blocks get the same total and take the same CG decisions.
+struct GridTeam {
+  cooperative_groups::grid_group g;
+  double* partials;
+  __device__ explicit GridTeam(double* p) : g(cooperative_groups::this_grid()), partials(p) {}
+  __device__ int unit() const { return 0; }
+  __device__ int rank() const { return int(blockIdx.x); }
+  __device__ unsigned first() const { return blockIdx.x * blockDim.x + threadIdx.x; }
+  __device__ unsigned stride() const { return gridDim.x * blockDim.x; }
+  __device__ void sync() const { g.sync(); }
+  __device__ void finish() const {}
+  template <int N>
+  __device__ void sum(double (&v)[N], double* red, int site) const {
+    block_sum(v, red);
+    double* slots = partials + std::size_t(site) * gridDim.x * 3;
+    if (threadIdx.x == 0)
+      for (int k = 0; k < N; ++k) slots[blockIdx.x * 3 + k] = v[k];
+    g.sync();
+    if (threadIdx.x < 32) {
+      for (int k = 0; k < N; ++k) {
+        double t = 0;
+        for (unsigned q = threadIdx.x; q < gridDim.x; q += 32) t += slots[q * 3 + k];
+        for (int off = 16; off > 0; off >>= 1) t += __shfl_down_sync(0xffffffffu, t, off);
+        if (threadIdx.x == 0) red[k] = t;
+      }
+    }
+    __syncthreads();
+    for (int k = 0; k < N; ++k) v[k] = red[k];
+    __syncthreads();
   }
 };
 
@@ -398,6 +436,13 @@ __global__ void __launch_bounds__(1024)
   cg_block<false>(ClusterTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
 }
 
+// The image system on every multiprocessor (cooperative launch; vectors in global memory).
+__global__ void __launch_bounds__(512) cg_grid_kernel(const BlockDesc* blocks, const int* order, Frames frames,
+                                                      SolveParams params, WindowData wd, Vecs v,
+                                                      ImageView<float> alpha, double* stats, double* partials) {
+  cg_block<false>(GridTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
+}
+
 }  // namespace
 
 namespace cuda {
@@ -480,7 +525,25 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     T3D_CUDA_CHECK(cudaGetLastError());
   };
   const int big = std::min(launch.big_blocks, nb);
-  if (big == 0) {
+  if (is_image_system(plan, frames)) {
+    // Every multiprocessor on the one system: as many 512-thread blocks as can be resident at once
+    // (a grid barrier needs them all running).
+    int device = 0, sms = 0, per_sm = 0;
+    T3D_CUDA_CHECK(cudaGetDevice(&device));
+    T3D_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device));
+    T3D_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, cg_grid_kernel, 512, 0));
+    const int grid = std::max(1, per_sm) * sms;
+    ws.partials.reserve(std::size_t(kSumSites) * grid * 3);
+    const BlockDesc* blocks = ws.blocks.ptr;
+    const int* order = ws.order.ptr;
+    double* stats_ptr = ws.residuals.ptr;
+    double* partials = ws.partials.ptr;
+    void* args[] = {&blocks, &order, const_cast<Frames*>(&frames), &params, const_cast<WindowData*>(&wd),
+                    const_cast<Vecs*>(&v), &alpha, &stats_ptr, &partials};
+    T3D_CUDA_CHECK(cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(cg_grid_kernel), dim3(unsigned(grid)),
+                                               dim3(512), args, 0, cudaStreamLegacy));
+    T3D_CUDA_CHECK(cudaGetLastError());
+  } else if (big == 0) {
     launch_cg(0, nb, launch.threads, cudaStreamLegacy);
   } else {
     // Two concurrent launches on streams of their own, ordered after the windows and before

@@ -61,6 +61,8 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<double> vecs;      // x, d, b, r, dinv, p, ap (num_vars each; p, ap used by blocks
                             // too large for shared memory)
   DevBuf<double> residuals; // per block: CG iterations, relative residual
+  DevBuf<int> tile_count, tile_offset;  // the image system's enumeration tiles
+  DevBuf<double> partials;              // the image system's grid-wide CG sums
   cudaStream_t streams[2] = {nullptr, nullptr};  // CudaCgLaunch::big_blocks launches
   int num_vars = 0;
   CudaWorkspace() = default;
@@ -73,6 +75,12 @@ struct BlockMattingSolver::CudaWorkspace {
 };
 
 namespace cuda {
+// A plan of one block whose context is the whole image: one system for the frame (the global
+// solve), enumerated by tiles and solved by all multiprocessors (GridTeam) instead of one.
+inline bool is_image_system(const BlockPlan& plan, const kernels::matting::Frames& frames) {
+  return plan.blocks.size() == 1 && plan.blocks[0].ex == 0 && plan.blocks[0].ey == 0 &&
+         plan.blocks[0].ew == frames.color[0].width && plan.blocks[0].eh == frames.color[0].height;
+}
 // Builds the windows of every block of `plan` on the device (the same set as build_block_plan
 // puts into plan.windows) into ws.idx / coef_ref / prior and ws.win_count; ws.blocks holds the
 // plan's blocks with win_offset set to their slot ranges. Returns the slot capacity.

@@ -11,6 +11,8 @@
 //     ordered compaction; each slot gets its variable indices and a reference into the pool. A
 //     KNN window whose search the block cuts, and its image-wide neighbours with it
 //     (knn_cache_valid), is only queued there;
+//     A plan of one block over the whole image (the global solve) is enumerated by tiles over
+//     the whole GPU instead (enumerate_tiles_kernel);
 //  3. cut_knn_kernel, one warp per queued window, searches inside the block, and
 //     cut_windows_kernel builds the window's own pool entry from it, exactly as build_window does
 //     on the CPU. (Searching them inside step 2 left most threads of a block waiting at its
@@ -170,12 +172,16 @@ __global__ void cut_windows_kernel(const BlockDesc* blocks, Frames f, SolveParam
   }
 }
 
-__global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParams p, bool spatial,
-                                         bool knn, const KnnHits* hits, const double* pix_prior,
-                                         SlotOut o, int* win_count) {
+// The windows of block b (index bi) whose centres lie in [sx0, sx1) x [sy0, sy1) (clipped to the
+// block's context and, for 3x3 windows, one pixel inside it), in build_block_plan's order (per
+// frame: 3x3 windows in scan order, then KNN windows), by an ordered compaction over the thread
+// block; with kWrite, written to the slots from `base` on. Returns the count (every thread).
+template <bool kWrite>
+__device__ int enumerate_range(const BlockDesc& b, int bi, int sx0, int sy0, int sx1, int sy1, const Frames& f,
+                               const SolveParams& p, bool spatial, bool knn, const KnnHits* hits,
+                               const double* pix_prior, const SlotOut& o, int base) {
   __shared__ int warp_base[kEnumThreads / 32];
   __shared__ int chunk_total;
-  const BlockDesc b = blocks[blockIdx.x];
   const int W = f.color[0].width;
   const long long plane = (long long)W * f.color[0].height;
   const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5, nwarps = blockDim.x >> 5;
@@ -184,7 +190,9 @@ __global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParam
     for (int kind = kSpatial; kind <= kKnn; ++kind) {
       if ((kind == kSpatial && !spatial) || (kind == kKnn && !knn)) continue;
       const int inset = kind == kSpatial ? 1 : 0;
-      const int cw = b.ew - 2 * inset, ch = b.eh - 2 * inset;
+      const int cx0 = max(sx0, b.ex + inset), cx1 = min(sx1, b.ex + b.ew - inset);
+      const int cy0 = max(sy0, b.ey + inset), cy1 = min(sy1, b.ey + b.eh - inset);
+      const int cw = cx1 - cx0, ch = cy1 - cy0;
       if (cw <= 0 || ch <= 0) continue;
       const int ncand = cw * ch;
       for (int c0 = 0; c0 < ncand; c0 += blockDim.x) {
@@ -192,8 +200,8 @@ __global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParam
         int x = 0, y = 0;
         bool take = false;
         if (c < ncand) {
-          x = b.ex + inset + c % cw;
-          y = b.ey + inset + c / cw;
+          x = cx0 + c % cw;
+          y = cy0 + c / cw;
           take = kind == kSpatial ? touches_unknown(f.trimap[t], x, y) : is_unknown(f.trimap[t](x, y));
         }
         const unsigned m = __ballot_sync(0xffffffffu, take);
@@ -209,19 +217,77 @@ __global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParam
           chunk_total = s;
         }
         __syncthreads();
-        if (take) {
-          const int slot = b.win_offset + count + warp_base[warp] + __popc(m & ((1u << lane) - 1u));
+        if (kWrite && take) {
+          const int slot = base + count + warp_base[warp] + __popc(m & ((1u << lane) - 1u));
           const long long key = t * plane + (long long)y * W + x;
           if (kind == kSpatial) write_spatial(b, p, t, x, y, slot, key, o);
-          else write_knn(b, int(blockIdx.x), f, p, t, x, y, slot, key, hits, pix_prior, o);
+          else write_knn(b, bi, f, p, t, x, y, slot, key, hits, pix_prior, o);
         }
         count += chunk_total;
         __syncthreads();
       }
     }
+  return count;
+}
+
+// One thread block per image block: all windows of its context.
+__global__ void enumerate_windows_kernel(BlockDesc* blocks, Frames f, SolveParams p, bool spatial,
+                                         bool knn, const KnnHits* hits, const double* pix_prior,
+                                         SlotOut o, int* win_count) {
+  const BlockDesc b = blocks[blockIdx.x];
+  const int count = enumerate_range<true>(b, int(blockIdx.x), b.ex, b.ey, b.ex + b.ew, b.ey + b.eh, f, p,
+                                          spatial, knn, hits, pix_prior, o, b.win_offset);
   if (threadIdx.x == 0) {
     win_count[blockIdx.x] = count;
     blocks[blockIdx.x].win_count = count;
+  }
+}
+
+// The whole-image system (a plan of one block whose context is the image: the global solve):
+// its windows enumerated by kTileW x kTileH tiles of centres, one thread block per tile, in two
+// passes (count, then write at the tile's offset), so the enumeration runs over the whole GPU
+// instead of one multiprocessor. Order: by tile, then as enumerate_range; the same window set
+// as the CPU's one-block plan.
+constexpr int kTileW = 32, kTileH = 24;
+
+template <bool kWrite>
+__global__ void enumerate_tiles_kernel(const BlockDesc* blocks, Frames f, SolveParams p, bool spatial, bool knn,
+                                       const KnnHits* hits, const double* pix_prior, SlotOut o, int* tile_count,
+                                       const int* tile_offset) {
+  const BlockDesc b = blocks[0];
+  const int tiles_x = (b.ew + kTileW - 1) / kTileW;
+  const int tx = int(blockIdx.x) % tiles_x, ty = int(blockIdx.x) / tiles_x;
+  const int sx0 = b.ex + tx * kTileW, sy0 = b.ey + ty * kTileH;
+  const int n = enumerate_range<kWrite>(b, 0, sx0, sy0, sx0 + kTileW, sy0 + kTileH, f, p, spatial, knn, hits,
+                                        pix_prior, o, kWrite ? b.win_offset + tile_offset[blockIdx.x] : 0);
+  if (!kWrite && threadIdx.x == 0) tile_count[blockIdx.x] = n;
+}
+
+// Exclusive scan of the tile counts (one thread block, tiles in chunks per thread, in order), and
+// the total as the block's window count.
+__global__ void scan_tiles_kernel(const int* tile_count, int n, int* tile_offset, BlockDesc* blocks, int* win_count) {
+  __shared__ int part[1024];
+  const int per = (n + blockDim.x - 1) / blockDim.x;
+  const int i0 = threadIdx.x * per, i1 = min(n, i0 + per);
+  int s = 0;
+  for (int i = i0; i < i1; ++i) s += tile_count[i];
+  part[threadIdx.x] = s;
+  __syncthreads();
+  if (threadIdx.x == 0) {
+    int acc = 0;
+    for (unsigned k = 0; k < blockDim.x; ++k) {
+      const int v = part[k];
+      part[k] = acc;
+      acc += v;
+    }
+    win_count[0] = acc;
+    blocks[0].win_count = acc;
+  }
+  __syncthreads();
+  int acc = part[threadIdx.x];
+  for (int i = i0; i < i1; ++i) {
+    tile_offset[i] = acc;
+    acc += tile_count[i];
   }
 }
 
@@ -278,9 +344,24 @@ std::size_t build_block_windows(const BlockPlan& plan, const Frames& frames, con
   T3D_CUDA_CHECK(cudaGetLastError());
   const SlotOut o{ws.idx.ptr, ws.coef_ref.ptr, ws.prior.ptr, ws.coef.ptr, (long long)total,
                   (long long)(2 * total), ws.cut.ptr, ws.cut_count.ptr};
-  enumerate_windows_kernel<<<nb, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
-                                                 plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
-                                                 ws.win_count.ptr);
+  if (is_image_system(plan, frames)) {
+    const int tiles = ((blocks[0].ew + kTileW - 1) / kTileW) * ((blocks[0].eh + kTileH - 1) / kTileH);
+    ws.tile_count.reserve(tiles);
+    ws.tile_offset.reserve(tiles);
+    enumerate_tiles_kernel<false><<<tiles, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
+                                                           plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
+                                                           ws.tile_count.ptr, ws.tile_offset.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
+    scan_tiles_kernel<<<1, 1024>>>(ws.tile_count.ptr, tiles, ws.tile_offset.ptr, ws.blocks.ptr, ws.win_count.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
+    enumerate_tiles_kernel<true><<<tiles, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
+                                                          plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
+                                                          ws.tile_count.ptr, ws.tile_offset.ptr);
+  } else {
+    enumerate_windows_kernel<<<nb, kEnumThreads>>>(ws.blocks.ptr, frames, params, plan.spatial_windows,
+                                                   plan.knn_windows, ws.hits.ptr, ws.pix_prior.ptr, o,
+                                                   ws.win_count.ptr);
+  }
   T3D_CUDA_CHECK(cudaGetLastError());
   if (plan.knn_windows) {
     cut_knn_kernel<<<132 * 16, 128>>>(ws.blocks.ptr, pf, params, o, ws.cut_hits.ptr);
