@@ -37,6 +37,8 @@
 #include <vector>
 
 #include <cooperative_groups.h>
+#include <cub/device/device_select.cuh>
+#include <thrust/iterator/counting_iterator.h>
 
 #include "core/parallel_for_cuda.cuh"
 #include "kernels/matting/block_cg_impl.h"
@@ -303,10 +305,16 @@ constexpr int kBlockStats = 3;  // per block: CG iterations, relative residual, 
 // kMayShare false: p and A p are in global memory for every block, known at compile time, so the
 // window products' loads and atomic adds are global ones (native double atomics in L2) rather
 // than generic ones that may hit shared memory.
-template <bool kMayShare, class Team>
+// kActive (the image system): the CG's per-variable loops run over `active` (the variables that
+// some window touches, ascending, *n_active of them) instead of all n; every other variable's row
+// is its trimap constraint alone (d x = b), solved in the first loop. (The block systems do not
+// need it: most of a block's variables are in its windows; of the image system's, ~8 %.)
+template <bool kMayShare, bool kActive = false, class Team>
 __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* blocks, const int* order,
                                          Frames frames, SolveParams params, WindowData wd, Vecs v,
-                                         ImageView<float> alpha, double* stats, int shared_vars) {
+                                         ImageView<float> alpha, double* stats, int shared_vars,
+                                         const int* active = nullptr, const int* n_active = nullptr,
+                                         const unsigned char* is_active = nullptr) {
   extern __shared__ double smem[];
   __shared__ double red[3 * 32];
   const unsigned long long t_start = global_ns();
@@ -323,7 +331,12 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
   double* __restrict__ R = v.r + o;
   double* __restrict__ DI = v.dinv + o;
   const int w0 = blk.win_offset, w1 = blk.win_offset + blk.win_count;
-  for (int i = team.first(); i < n; i += team.stride()) variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
+  const int nv = kActive ? *n_active : n;  // the loops below: k < nv, variable i = var(k)
+  const auto var = [&](int k) { return kActive ? __ldg(active + k) : k; };
+  for (int i = team.first(); i < n; i += team.stride()) {
+    variable_constraint(blk, frames, params, i, D + i, B + i, X + i);
+    if (kActive && !is_active[i]) X[i] = D[i] > 0 ? B[i] / D[i] : X[i];
+  }
   team.sync();
   for (int w = w0 + team.first(); w < w1; w += team.stride()) {
     const double pw = wd.prior[std::size_t(w) * 2];
@@ -333,7 +346,7 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
     atomicAdd(B + k, wd.prior[std::size_t(w) * 2 + 1]);
   }
   team.sync();
-  for (int i = team.first(); i < n; i += team.stride()) DI[i] = D[i];
+  for (int k = team.first(); k < nv; k += team.stride()) DI[var(k)] = D[var(k)];
   team.sync();
   for (int w = w0 + team.first(); w < w1; w += team.stride()) {
     bool dense;
@@ -344,7 +357,8 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
     }
   }
   team.sync();
-  for (int i = team.first(); i < n; i += team.stride()) {
+  for (int k = team.first(); k < nv; k += team.stride()) {
+    const int i = var(k);
     DI[i] = DI[i] > 0 ? 1.0 / DI[i] : 0.0;
     P[i] = X[i];
     AP[i] = D[i] * X[i];
@@ -353,7 +367,8 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
   window_products(team, blk, wd, P, AP);  // A x0
   team.sync();
   double s3[3] = {0, 0, 0};  // b.b, r.z, r.r
-  for (int i = team.first(); i < n; i += team.stride()) {
+  for (int k = team.first(); k < nv; k += team.stride()) {
+    const int i = var(k);
     const double r = B[i] - AP[i];
     const double z = DI[i] * r;
     R[i] = r;
@@ -370,13 +385,14 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
     window_products(team, blk, wd, P, AP);
     team.sync();
     double s1[1] = {0};
-    for (int i = team.first(); i < n; i += team.stride()) s1[0] += P[i] * AP[i];
+    for (int k = team.first(); k < nv; k += team.stride()) s1[0] += P[var(k)] * AP[var(k)];
     team.sum(s1, red, 1);
     const double a = st.step_length(s1[0]);
     if (a == 0) break;
     double s2[2] = {0, 0};  // r.z, r.r
 #pragma unroll 4
-    for (int i = team.first(); i < n; i += team.stride()) {
+    for (int k = team.first(); k < nv; k += team.stride()) {
+      const int i = var(k);
       X[i] += a * P[i];
       const double r = R[i] - a * AP[i];
       const double z = DI[i] * r;
@@ -387,7 +403,8 @@ __device__ __forceinline__ void cg_block(const Team& team, const BlockDesc* bloc
     team.sum(s2, red, 2);
     const double beta = st.next(s2[0], s2[1]);
 #pragma unroll 4
-    for (int i = team.first(); i < n; i += team.stride()) {
+    for (int k = team.first(); k < nv; k += team.stride()) {
+      const int i = var(k);
       const double p = DI[i] * R[i] + beta * P[i];
       P[i] = p;
       AP[i] = D[i] * p;
@@ -439,8 +456,21 @@ __global__ void __launch_bounds__(1024)
 // The image system on every multiprocessor (cooperative launch; vectors in global memory).
 __global__ void __launch_bounds__(512) cg_grid_kernel(const BlockDesc* blocks, const int* order, Frames frames,
                                                       SolveParams params, WindowData wd, Vecs v,
-                                                      ImageView<float> alpha, double* stats, double* partials) {
-  cg_block<false>(GridTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0);
+                                                      ImageView<float> alpha, double* stats, double* partials,
+                                                      const int* active, const int* n_active,
+                                                      const unsigned char* is_active) {
+  cg_block<false, true>(GridTeam(partials), blocks, order, frames, params, wd, v, alpha, stats, 0, active, n_active,
+                        is_active);
+}
+
+// is_active[k] = 1 for every variable k of a window of block 0 (the image system; zeroed before).
+__global__ void mark_active_kernel(const BlockDesc* blocks, const int* idx, unsigned char* is_active) {
+  const BlockDesc b = blocks[0];
+  const long long n = (long long)b.win_count * kWin;
+  for (long long e = blockIdx.x * (long long)blockDim.x + threadIdx.x; e < n; e += (long long)gridDim.x * blockDim.x) {
+    const int k = idx[std::size_t(b.win_offset) * kWin + e];
+    if (k >= 0) is_active[k - b.var_offset] = 1;
+  }
 }
 
 }  // namespace
@@ -534,12 +564,29 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     T3D_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, cg_grid_kernel, 512, 0));
     const int grid = std::max(1, per_sm) * sms;
     ws.partials.reserve(std::size_t(kSumSites) * grid * 3);
+    // The active variables, ascending (an ordered compaction: the same list, and so the same sums,
+    // every run).
+    ws.is_active.reserve(nv);
+    ws.active.reserve(nv);
+    ws.n_active.reserve(1);
+    T3D_CUDA_CHECK(cudaMemset(ws.is_active.ptr, 0, nv));
+    mark_active_kernel<<<132 * 8, 256>>>(ws.blocks.ptr, ws.idx.ptr, ws.is_active.ptr);
+    T3D_CUDA_CHECK(cudaGetLastError());
+    std::size_t temp = 0;
+    T3D_CUDA_CHECK(cub::DeviceSelect::Flagged(nullptr, temp, thrust::counting_iterator<int>(0), ws.is_active.ptr,
+                                              ws.active.ptr, ws.n_active.ptr, int(nv)));
+    ws.select_temp.reserve(temp);
+    T3D_CUDA_CHECK(cub::DeviceSelect::Flagged(ws.select_temp.ptr, temp, thrust::counting_iterator<int>(0),
+                                              ws.is_active.ptr, ws.active.ptr, ws.n_active.ptr, int(nv)));
+    const int* active = ws.active.ptr;
+    const int* n_active = ws.n_active.ptr;
+    const unsigned char* is_active = ws.is_active.ptr;
     const BlockDesc* blocks = ws.blocks.ptr;
     const int* order = ws.order.ptr;
     double* stats_ptr = ws.residuals.ptr;
     double* partials = ws.partials.ptr;
     void* args[] = {&blocks, &order, const_cast<Frames*>(&frames), &params, const_cast<WindowData*>(&wd),
-                    const_cast<Vecs*>(&v), &alpha, &stats_ptr, &partials};
+                    const_cast<Vecs*>(&v), &alpha, &stats_ptr, &partials, &active, &n_active, &is_active};
     T3D_CUDA_CHECK(cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(cg_grid_kernel), dim3(unsigned(grid)),
                                                dim3(512), args, 0, cudaStreamLegacy));
     T3D_CUDA_CHECK(cudaGetLastError());

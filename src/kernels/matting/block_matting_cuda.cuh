@@ -63,6 +63,9 @@ struct BlockMattingSolver::CudaWorkspace {
   DevBuf<double> residuals; // per block: CG iterations, relative residual
   DevBuf<int> tile_count, tile_offset;  // the image system's enumeration tiles
   DevBuf<double> partials;              // the image system's grid-wide CG sums
+  DevBuf<unsigned char> is_active;      // ... its variables touched by a window (flags)
+  DevBuf<int> active, n_active;         // ... and their ascending list
+  DevBuf<unsigned char> select_temp;    // ... the compaction's scratch
   cudaStream_t streams[2] = {nullptr, nullptr};  // CudaCgLaunch::big_blocks launches
   int num_vars = 0;
   CudaWorkspace() = default;
