@@ -26,6 +26,15 @@ struct BlockPlan {
   bool knn_windows = false;
 };
 
+// A plan of one block whose context is the whole width x height image: one system for the frame
+// (the global solve, temporal:solver=global). Both backends run its CG over the variables some
+// window touches only; CUDA enumerates its windows by tiles and solves it on every multiprocessor
+// at once (a cooperative launch) instead of on one.
+inline bool is_image_system(const BlockPlan& plan, int width, int height) {
+  return plan.blocks.size() == 1 && plan.blocks[0].ex == 0 && plan.blocks[0].ey == 0 && plan.blocks[0].ew == width &&
+         plan.blocks[0].eh == height;
+}
+
 // Results of the last solve (for tests and reports).
 struct BlockSolveStats {
   int max_iterations = 0;     // most CG iterations used by one block

@@ -173,7 +173,30 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     const BlockDesc& blk = plan.blocks[bi];
     const int n = frames.count * blk.ew * blk.eh;
     const int o = blk.var_offset;
+    // The image system (the global solve): the CG runs over the variables some window touches
+    // (ascending), every other one is its trimap constraint alone, d x = b, solved here; as the
+    // CUDA backend does (block_matting_cuda.cu, cg_block's kActive).
+    const bool image = is_image_system(plan, W, H);
+    std::vector<int> act;
+    if (image) {
+      std::vector<char> on(n, 0);
+      for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
+        for (int i = 0; i < kWin; ++i)
+          if (idx[std::size_t(w) * kWin + i] >= 0) on[idx[std::size_t(w) * kWin + i] - o] = 1;
+      for (int i = 0; i < n; ++i)
+        if (on[i]) act.push_back(i);
+    }
+    const int na = image ? int(act.size()) : n;  // loops: k < na, variable o + var(k)
+    const auto var = [&](int k) { return image ? act[k] : k; };
     for (int i = 0; i < n; ++i) variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
+    if (image)
+      for (int i = 0, k = 0; i < n; ++i) {
+        if (k < na && act[k] == i) {
+          ++k;
+          continue;
+        }
+        if (d[o + i] > 0) x[o + i] = b[o + i] / d[o + i];
+      }
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
       const double pw = prior[std::size_t(w) * 2];
       if (pw == 0) continue;
@@ -184,43 +207,48 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     std::vector<double> x_start;  // the warm start (T3D_MATTING_DUMP)
     if (dump_path) x_start.assign(x.begin() + o, x.begin() + o + n);
     // Jacobi preconditioner: D + diag(L).
-    for (int i = 0; i < n; ++i) dinv[o + i] = d[o + i];
+    for (int k = 0; k < na; ++k) dinv[o + var(k)] = d[o + var(k)];
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
       for (int i = 0; i < kWin; ++i) {
         const int v = idx[std::size_t(w) * kWin + i];
         if (v >= 0) dinv[v] += window_diagonal(&coef[cslot[w] * stride], dense[w], i);
       }
-    for (int i = 0; i < n; ++i) dinv[o + i] = dinv[o + i] > 0 ? 1.0 / dinv[o + i] : 0.0;
+    for (int k = 0; k < na; ++k) {
+      const int i = o + var(k);
+      dinv[i] = dinv[i] > 0 ? 1.0 / dinv[i] : 0.0;
+    }
     auto matvec = [&](const double* in, double* out) {
-      for (int i = 0; i < n; ++i) out[o + i] = d[o + i] * in[o + i];
+      for (int k = 0; k < na; ++k) out[o + var(k)] = d[o + var(k)] * in[o + var(k)];
       for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
         apply_window_record(&idx[std::size_t(w) * kWin], &coef[cslot[w] * stride], dense[w], in,
                             [&](int v, double val) { out[v] += val; });
     };
     auto dot = [&](const double* a, const double* c) {
       double s = 0;
-      for (int i = 0; i < n; ++i) s += a[o + i] * c[o + i];
+      for (int k = 0; k < na; ++k) s += a[o + var(k)] * c[o + var(k)];
       return s;
     };
     CgState st;
     matvec(x.data(), ap.data());
-    for (int i = 0; i < n; ++i) {
-      r[o + i] = b[o + i] - ap[o + i];
-      z[o + i] = dinv[o + i] * r[o + i];
-      p[o + i] = z[o + i];
+    for (int k = 0; k < na; ++k) {
+      const int i = o + var(k);
+      r[i] = b[i] - ap[i];
+      z[i] = dinv[i] * r[i];
+      p[i] = z[i];
     }
     st.init(dot(b.data(), b.data()), dot(r.data(), z.data()), dot(r.data(), r.data()), params);
     while (st.running(params)) {
       matvec(p.data(), ap.data());
       const double a = st.step_length(dot(p.data(), ap.data()));
       if (a == 0) break;
-      for (int i = 0; i < n; ++i) {
-        x[o + i] += a * p[o + i];
-        r[o + i] -= a * ap[o + i];
-        z[o + i] = dinv[o + i] * r[o + i];
+      for (int k = 0; k < na; ++k) {
+        const int i = o + var(k);
+        x[i] += a * p[i];
+        r[i] -= a * ap[i];
+        z[i] = dinv[i] * r[i];
       }
       const double beta = st.next(dot(r.data(), z.data()), dot(r.data(), r.data()));
-      for (int i = 0; i < n; ++i) p[o + i] = z[o + i] + beta * p[o + i];
+      for (int k = 0; k < na; ++k) p[o + var(k)] = z[o + var(k)] + beta * p[o + var(k)];
     }
     max_it = std::max(max_it, st.iter);
     if (profile >= 2) block_iter[bi] = st.iter;

@@ -78,11 +78,8 @@ struct BlockMattingSolver::CudaWorkspace {
 };
 
 namespace cuda {
-// A plan of one block whose context is the whole image: one system for the frame (the global
-// solve), enumerated by tiles and solved by all multiprocessors (GridTeam) instead of one.
 inline bool is_image_system(const BlockPlan& plan, const kernels::matting::Frames& frames) {
-  return plan.blocks.size() == 1 && plan.blocks[0].ex == 0 && plan.blocks[0].ey == 0 &&
-         plan.blocks[0].ew == frames.color[0].width && plan.blocks[0].eh == frames.color[0].height;
+  return t3d::is_image_system(plan, frames.color[0].width, frames.color[0].height);
 }
 // Builds the windows of every block of `plan` on the device (the same set as build_block_plan
 // puts into plan.windows) into ws.idx / coef_ref / prior and ws.win_count; ws.blocks holds the
