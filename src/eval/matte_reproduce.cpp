@@ -158,10 +158,12 @@ std::vector<std::pair<int, int>> spread_windows(io::SequenceReader& seq, int bg,
 // Levin's exact per-frame solve (one sparse Cholesky per frame, CPU), beside `closed-form`, the
 // same matting Laplacian solved block by block as temporal matting solves it (both backends).
 const char* const kExactClosedForm = "closed-form:solver=global";
+const char* const kBlockTemporal = "temporal:solver=blocks:previous_alpha_weight=3";
 
 const std::vector<std::string>& methods() {
-  // The second is the thesis' method alone: no previous-alpha pull, each frame's own trimap.
-  static const std::vector<std::string> m{"temporal", "temporal:previous_alpha_weight=0:band_union=0",
+  // The second is the same system solved block by block on the thesis' partition (4.5.2), the
+  // default until the sixteenth session (with the pull towards the previous alpha).
+  static const std::vector<std::string> m{"temporal", kBlockTemporal,
                                           "closed-form", kExactClosedForm, "bgsub", "freecam", "info-flow"};
   return m;
 }
@@ -545,8 +547,8 @@ json reproduce_matte(const ReproduceMatteOptions& opt) {
     const double ratio = mv("temporal", "dtssd") / mv(cf, "dtssd");
     check("temporal dtSSD <= 0.7 x " + label + " (mean)", ratio <= 0.7, fmt(ratio) + "x");
   }
-  const double ratio0 = mv("temporal:previous_alpha_weight=0:band_union=0", "dtssd") / mv(kExactClosedForm, "dtssd");
-  check("thesis-only variant (previous_alpha_weight=0, band_union=0) dtSSD <= 0.7 x exact closed-form", ratio0 <= 0.7,
+  const double ratio0 = mv(kBlockTemporal, "dtssd") / mv(kExactClosedForm, "dtssd");
+  check(std::string("block solve (") + kBlockTemporal + ") dtSSD <= 0.7 x exact closed-form", ratio0 <= 0.7,
         fmt(ratio0) + "x");
   for (const std::string b : {"bgsub", "freecam"})
     check(b + " clearly worse than temporal on MAD and grad (> 1.5x)",

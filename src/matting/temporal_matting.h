@@ -25,7 +25,8 @@
 //    unknown pixel. Choice: KNN windows alone can leave a cluster of unknowns with no path to a
 //    known pixel (a singular system, alpha undefined); the spatial windows keep every unknown tied
 //    to the trimap as in Levin et al., the KNN windows add the temporal links.
-// (L3D + lambda D) alpha = lambda beta is solved per block (Jacobi-PCG, both backends), blocks
+// (L3D + lambda D) alpha = lambda beta is solved per block (Jacobi-PCG, both backends; by default
+// one block, the whole frame: solver=global below), blocks
 // independently and in parallel; the current frame's alpha inside the block is kept.
 // First/last frame of a sequence: the missing neighbour is the current frame replicated.
 // How the unknowns of the neighbouring frames enter the current frame (band_union; the thesis
@@ -40,7 +41,7 @@
 // over actor-1..7 and the composites (src/matting/README.md): the union lowers dtSSD only from
 // 0.898x to 0.870x closed-form's (neither reaches 0.7x) at 2-3x the work per frame, which keeps
 // actor-1 frames far from 300 frames/s on the GPU, so the default is the literal reading.
-// Beyond the thesis (previous_alpha_weight, default 3, 0 = the thesis' method): the colour-line
+// Beyond the thesis (previous_alpha_weight, 0 = the thesis' method and the default; was 3 with the block solve): the colour-line
 // windows explain colour noise as alpha change in every frame (noise along F - B is a valid
 // blend), so the KNN links alone do not average the noise over time (measured: dtSSD equal to
 // per-frame closed-form on a static noisy scene). Each unknown of the current frame is therefore
@@ -68,6 +69,16 @@ enum BandUnion : int {
   kBandUnionAll = 2,      // all 3 frames: unknown where any of the 3 frames is unknown
 };
 
+// The partition of the global solve ("temporal:solver=global", the default since the sixteenth
+// session): one block, the whole image, so one system per frame (L3D over all unknowns of the
+// three frames) instead of the thesis' blocks (solver=blocks: PartitionOptions{}, 32x24 split
+// above 100 unknowns). The CPU solves it like any block; CUDA on every multiprocessor at once
+// (block_matting_cuda.cu). Why the default: the blocks truncate the system (the hair's alpha
+// depends on known pixels beyond any block's context), and the whole-frame solve is both closer
+// to ground truth and faster on the GPU (one cooperative CG instead of a slowest block);
+// measured in src/matting/README.md ("Global solve").
+PartitionOptions global_partition();
+
 struct TemporalMattingOptions {
   double epsilon = 1e-7;       // colour-line regulariser of each window [0, 1]
   double lambda = 100.0;       // weight of the trimap constraints (0, 1e6]
@@ -79,11 +90,14 @@ struct TemporalMattingOptions {
   double knn_weight = 1.0;     // scale of the KNN windows against the 3x3 windows (0, 100]
   bool feature_blur = true;    // KNN features from a 3x3 binomial-smoothed volume
   int knn_weighting = kernels::matting::kColourLineWeights;  // see above
-  double previous_alpha_weight = 3.0;  // pull of each unknown towards the previous frame's solved
-                                       // alpha along its KNN links (beyond the thesis) [0, 1e6]
+  // Pull of each unknown towards the previous frame's solved alpha along its KNN links (beyond
+  // the thesis) [0, 1e6]. 0 since the sixteenth session (was 3 with the block solve, where it
+  // pinned the truncated blocks): with the global solve it raises MAD and MSE (actor-1 windows
+  // 1.23 / 0.36 against 1.03 / 0.24) for a dtSSD within 2 % on the mean.
+  double previous_alpha_weight = 0.0;
   bool warm_start = true;      // CG starts from the previous frame's alpha
   int band_union = kBandUnionOff;  // unknown band of the frames in the system (see above)
-  PartitionOptions partition;  // 32x24 at 640x480, split above 100 unknowns
+  PartitionOptions partition = global_partition();  // solver=blocks: 32x24 at 640x480, split above 100 unknowns
   int margin = 6;              // px of context around each block [0, 32]
   // Grown up to this until known FG and BG are inside [margin, 64]. 8 (was 16 until session 9):
   // over actor-1..7 and the composites MAD / MSE / dtSSD ratios to closed-form 0.971 / 0.951 /
@@ -99,11 +113,7 @@ struct TemporalMattingOptions {
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
 
-// The partition of the global solve ("temporal:solver=global"): one block, the whole image, so
-// one system per frame (L3D over all unknowns of the three frames) instead of the thesis' blocks.
-// The CPU solves it like any block; CUDA on every multiprocessor at once (block_matting_cuda.cu).
-// Measured against the blocks in src/matting/README.md ("Global solve").
-PartitionOptions global_partition();
+
 
 // Options from a method spec "temporal:key=value:key=value" (the keys are the fields above, e.g.
 // "temporal:band_union=0:max_margin=6"; ':' separates them since ',' separates --methods), or

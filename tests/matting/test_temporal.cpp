@@ -43,7 +43,7 @@ TEST_P(Temporal, StaticStackOfTwoColourBlendIsExact) {
 }
 
 // A static scene with independent colour noise per frame: the ground truth does not change, so
-// dtSSD measures the flicker each method adds. Default options: at most 0.7x closed-form's dtSSD
+// dtSSD measures the flicker each method adds. With the pull towards the previous alpha (weight 3): at most 0.7x closed-form's dtSSD
 // (the target) and no higher unknown-band MAD; the thesis' method alone (no previous-alpha
 // pull) at least does not flicker more than closed-form (it did 3.2x with the literal MK weighting
 // on raw-noise features).
@@ -57,7 +57,9 @@ TEST_P(Temporal, LowerFlickerThanPerFrameClosedForm) {
     c.push_back(on_device(s.color));
     t.push_back(on_device(s.trimap));
   }
-  TemporalMatting tm;
+  TemporalMattingOptions pulled;  // the pull towards the previous alpha (off by default)
+  pulled.previous_alpha_weight = 3;
+  TemporalMatting tm(pulled);
   TemporalMattingOptions thesis_only;
   thesis_only.previous_alpha_weight = 0;
   TemporalMatting tm0(thesis_only);
@@ -118,6 +120,7 @@ TEST_P(Temporal, BandUnionSmoothsTrimapFlicker) {
   TemporalMattingOptions own, uni;
   own.band_union = kBandUnionOff;
   uni.band_union = kBandUnionCurrent;
+  own.previous_alpha_weight = uni.previous_alpha_weight = 3;  // as measured with the pull
   TemporalMatting tm(uni), tm_own(own);
   ClosedFormOptions cf;
   cf.solver = ClosedFormSolver::Blocks;
