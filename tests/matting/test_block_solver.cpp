@@ -90,25 +90,38 @@ BlockPlan small_host_plan(const Seq& s, TemporalMattingOptions& o) {
 
 }  // namespace
 
-class BlockSolver : public test::DeviceTest {};
+// Options under which the dense oracle's system is the solver's: tight CG, windows on the raw
+// colours, each frame's own trimap.
+static TemporalMattingOptions oracle_options() {
+  TemporalMattingOptions o;
+  o.max_iter = 5000;
+  o.tol = 1e-13;
+  o.feature_blur = false;  // the oracle builds its windows on the raw colours
+  o.band_union = kBandUnionOff;  // the oracle's plan is built from each frame's own trimap
+  return o;
+}
+
+class BlockSolver : public test::DeviceTest {
+ protected:
+  // The three frames of s on this test's device, solved by tm (the middle one current).
+  void solve(const Seq& s, TemporalMatting& tm) {
+    Image<Rgb8> c[3];
+    Image<std::uint8_t> t[3];
+    for (int i = 0; i < 3; ++i) {
+      c[i] = on_device(s.f[i].color);
+      t[i] = on_device(s.f[i].trimap);
+    }
+    tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
+  }
+};
 
 TEST_P(BlockSolver, MatchesDenseSolve) {
   const Seq s = noisy_sequence(48, 36, 4.f);
-  TemporalMattingOptions o;
+  TemporalMattingOptions o = oracle_options();
   o.partition.base_width = 60;  // bigger blocks at this small size: ~ a dozen blocks
   o.partition.base_height = 45;
-  o.max_iter = 5000;
-  o.tol = 1e-13;
-  o.feature_blur = false;  // the oracle below builds its windows on the raw colours
-  o.band_union = kBandUnionOff;  // the oracle's plan is built from each frame's own trimap
   TemporalMatting tm(o);
-  Image<Rgb8> c[3];
-  Image<std::uint8_t> t[3];
-  for (int i = 0; i < 3; ++i) {
-    c[i] = on_device(s.f[i].color);
-    t[i] = on_device(s.f[i].trimap);
-  }
-  tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
+  solve(s, tm);
   const std::vector<double> x = tm.last_solution();
   const BlockPlan& solved = tm.last_plan();
   ASSERT_GE(solved.blocks.size(), 4u);
@@ -135,20 +148,10 @@ TEST_P(BlockSolver, MatchesDenseSolve) {
 // tiled enumeration and the grid-wide CG) against the dense solve of that system.
 TEST_P(BlockSolver, GlobalSolveMatchesDenseSolve) {
   const Seq s = noisy_sequence(32, 24, 4.f);
-  TemporalMattingOptions o;
+  TemporalMattingOptions o = oracle_options();
   o.partition = global_partition();
-  o.max_iter = 5000;
-  o.tol = 1e-13;
-  o.feature_blur = false;
-  o.band_union = kBandUnionOff;
   TemporalMatting tm(o);
-  Image<Rgb8> c[3];
-  Image<std::uint8_t> t[3];
-  for (int i = 0; i < 3; ++i) {
-    c[i] = on_device(s.f[i].color);
-    t[i] = on_device(s.f[i].trimap);
-  }
-  tm.process({&c[0], &t[0]}, {&c[1], &t[1]}, {&c[2], &t[2]}, device());
+  solve(s, tm);
   ASSERT_EQ(tm.last_plan().blocks.size(), 1u);
   const BlockDesc& b = tm.last_plan().blocks[0];
   EXPECT_EQ(b.ew, 32);
