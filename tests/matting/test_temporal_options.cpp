@@ -34,9 +34,13 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(p.partition.base_width, 640);
   EXPECT_EQ(p.partition.base_height, 480);
   EXPECT_EQ(p.partition.max_unknowns, 1000000);
-  EXPECT_EQ(d.partition.base_width, 32);
-  EXPECT_EQ(d.partition.max_unknowns, 100);
-  // solver=global: one block over the image at any size; solver=blocks: the thesis' partition.
+  // solver=global (the default): one block over the image at any size; solver=blocks: the
+  // thesis' partition, 32x24 at 640x480, split above 100 unknowns.
+  const TemporalMattingOptions bl = parse_temporal_options("temporal:solver=blocks");
+  EXPECT_EQ(bl.partition.base_width, 32);
+  EXPECT_EQ(bl.partition.base_height, 24);
+  EXPECT_EQ(bl.partition.max_unknowns, 100);
+  EXPECT_EQ(d.partition.max_unknowns, global_partition().max_unknowns);
   const TemporalMattingOptions g = parse_temporal_options("temporal:solver=global");
   int bw = 0, bh = 0;
   scaled_block_size(1280, 960, g.partition, bw, bh);
