@@ -263,7 +263,9 @@ TEST(BlockSolverLaunch, RejectsShapesTheKernelsCannotRun) {
 TEST(BlockSolverParity, CpuAndCudaAgree) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
-  TemporalMatting cpu_tm, gpu_tm;
+  TemporalMattingOptions o;
+  o.partition = PartitionOptions{};  // the thesis' blocks (the global solve: its own test below)
+  TemporalMatting cpu_tm(o), gpu_tm(o);
   const Image<float> a_cpu = cpu_tm.process({&s.f[0].color, &s.f[0].trimap},
                                             {&s.f[1].color, &s.f[1].trimap},
                                             {&s.f[2].color, &s.f[2].trimap}, Device::CPU);
@@ -319,6 +321,7 @@ TEST(BlockSolverParity, SecondPassAgreesWithTheCpu) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
   TemporalMattingOptions o;
+  o.partition = PartitionOptions{};  // the thesis' blocks, whose context rings the pass holds
   o.passes = 2;
   o.margin = o.max_margin = 3;  // little context, so that the second pass changes alpha
   TemporalMatting cpu_tm(o), gpu_tm(o);
@@ -349,7 +352,9 @@ TEST(BlockSolverParity, EveryCudaLaunchShapeAgreesWithTheCpu) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   const Seq s = noisy_sequence(160, 120, 6.f);
   auto solve = [&](Device d, const CudaCgLaunch& launch) {
-    TemporalMatting tm;
+    TemporalMattingOptions o;
+    o.partition = PartitionOptions{};  // the block launch shapes (the image system has one)
+    TemporalMatting tm(o);
     tm.set_cuda_launch(launch);
     tm.process({&s.f[0].color, &s.f[0].trimap}, {&s.f[1].color, &s.f[1].trimap},
                {&s.f[2].color, &s.f[2].trimap}, d);

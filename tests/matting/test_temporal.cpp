@@ -165,7 +165,9 @@ TEST_P(Temporal, NoSeamsAtBlockBorders) {
   const test::SyntheticMatte s = test::soft_disk(160, 120, 40.f, 5.f, 5.f, 3.f, 7);
   const Image<Rgb8> c = on_device(s.color);
   const Image<std::uint8_t> t = on_device(s.trimap);
-  TemporalMatting tm;
+  TemporalMattingOptions blocks;
+  blocks.partition = PartitionOptions{};  // the thesis' blocks (the global solve has none)
+  TemporalMatting tm(blocks);
   const Image<float> a = tm.process({&c, &t}, {&c, &t}, {&c, &t}, device()).to(Device::CPU);
   Image<std::uint8_t> near(160, 120, std::uint8_t(0));
   for (const auto& b : partition_trimap(s.trimap.view()))
