@@ -31,6 +31,18 @@ int l1_to(const Image<std::uint8_t>& m, int x, int y, bool v) {
   return best;
 }
 
+// Reference for the adaptive fusion's "near a boundary" on a depth mask that is the rectangle
+// [x0,x1] x [y0,y1]: an outline pixel of it within the 7x7 window at distance < 5.
+bool near_rect_outline(const Image<std::uint8_t>& d, int x0, int y0, int x1, int y1, int x, int y) {
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const int xx = x + dx, yy = y + dy;
+      if (xx < 0 || yy < 0 || xx >= d.width() || yy >= d.height() || !d(xx, yy)) continue;
+      if ((xx == x0 || xx == x1 || yy == y0 || yy == y1) && dx * dx + dy * dy < 25) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 class TrimapTest : public test::DeviceTest {};
@@ -202,15 +214,7 @@ TEST_P(TrimapTest, AdaptiveFusionTakesColourNearTheDepthBoundaryOnly) {
   const auto hm = mask.to(Device::CPU);
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 50; ++x) {
-      // Reference: the nearest outline pixel of the depth rectangle within the 7x7 window.
-      bool near = false;
-      for (int dy = -3; dy <= 3; ++dy)
-        for (int dx = -3; dx <= 3; ++dx) {
-          const int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= 50 || yy >= 40 || !d(xx, yy)) continue;
-          const bool outline = xx == 10 || xx == 35 || yy == 10 || yy == 30;
-          if (outline && dx * dx + dy * dy < 25) near = true;
-        }
+      const bool near = near_rect_outline(d, 10, 10, 35, 30, x, y);
       ASSERT_EQ(hm(x, y), near ? c(x, y) : d(x, y)) << x << "," << y;
     }
   // Intersection and union are what they say.
@@ -253,15 +257,7 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
     const int xx = std::clamp(x, 0, W - 1), yy = std::clamp(y, 0, H - 1);
     return d(xx, yy) != 0 && (!with_nmd || nmd(xx, yy) == kClassValid);
   };
-  auto near_edge = [&](int x, int y) {
-    for (int dy = -3; dy <= 3; ++dy)
-      for (int dx = -3; dx <= 3; ++dx) {
-        const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !d(xx, yy)) continue;
-        if ((xx == 12 || xx == 40 || yy == 10 || yy == 34) && dx * dx + dy * dy < 25) return true;
-      }
-    return false;
-  };
+  auto near_edge = [&](int x, int y) { return near_rect_outline(d, 12, 10, 40, 34, x, y); };
   struct Case {
     int radius;
     bool rescue, nmd;
@@ -328,15 +324,7 @@ TEST_P(TrimapTest, CamouflageTakesTheDepthRimWhereColourCannotDecide) {
         if (interior(xx, yy)) ++n, sum += dev(xx, yy);
     return n > 0 && sum < contrast * n;
   };
-  auto near_edge = [&](int x, int y) {
-    for (int dy = -3; dy <= 3; ++dy)
-      for (int dx = -3; dx <= 3; ++dx) {
-        const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !d(xx, yy)) continue;
-        if ((xx == 12 || xx == 50 || yy == 10 || yy == 34) && dx * dx + dy * dy < 25) return true;
-      }
-    return false;
-  };
+  auto near_edge = [&](int x, int y) { return near_rect_outline(d, 12, 10, 50, 34, x, y); };
   const auto dd = on_device(dev);
   for (int contrast : {45, 0}) {
     TrimapOptions o;

@@ -178,8 +178,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     // CUDA backend does (block_matting_cuda.cu, cg_block's kActive).
     const bool image = is_image_system(plan, W, H);
     std::vector<int> act;
+    std::vector<char> on(image ? n : 0, 0);  // is_active of the CUDA backend
     if (image) {
-      std::vector<char> on(n, 0);
       for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
         for (int i = 0; i < kWin; ++i)
           if (idx[std::size_t(w) * kWin + i] >= 0) on[idx[std::size_t(w) * kWin + i] - o] = 1;
@@ -190,13 +190,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     const auto var = [&](int k) { return image ? act[k] : k; };
     for (int i = 0; i < n; ++i) variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
     if (image)
-      for (int i = 0, k = 0; i < n; ++i) {
-        if (k < na && act[k] == i) {
-          ++k;
-          continue;
-        }
-        if (d[o + i] > 0) x[o + i] = b[o + i] / d[o + i];
-      }
+      for (int i = 0; i < n; ++i)
+        if (!on[i] && d[o + i] > 0) x[o + i] = b[o + i] / d[o + i];
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
       const double pw = prior[std::size_t(w) * 2];
       if (pw == 0) continue;
