@@ -1,5 +1,6 @@
 // Closed-form (block solver) and temporal matting per 640x480 frame with an ellipse trimap band
-// ~8 px wide, device-resident inputs, on each device; plus the global (Eigen LDLT) closed form.
+// ~8 px wide, device-resident inputs, on each device; plus the global closed form: Eigen LDLT on
+// the CPU, and the same system by CG (solver=global-cg) on each device.
 #include <cmath>
 
 #include "bench_util.h"
@@ -40,6 +41,15 @@ void closed_form_blocks(benchmark::State& state, Device d) {
   const Image<std::uint8_t> t = h.trimap[1].to(d);
   ClosedFormOptions o;
   o.solver = ClosedFormSolver::Blocks;
+  for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
+}
+
+void closed_form_global_cg(benchmark::State& state, Device d) {
+  const Scene h = make_scene();
+  const Image<Rgb8> c = h.color[1].to(d);
+  const Image<std::uint8_t> t = h.trimap[1].to(d);
+  ClosedFormOptions o;
+  o.solver = ClosedFormSolver::GlobalCg;
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
 }
 
@@ -91,6 +101,7 @@ void closed_form_global(benchmark::State& state) {
 
 T3D_BENCH_REGISTER(matting)() {
   bench::register_on_devices("matting/closed_form_blocks_640x480", closed_form_blocks);
+  bench::register_on_devices("matting/closed_form_global_cg_640x480", closed_form_global_cg);
   bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",

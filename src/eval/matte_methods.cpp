@@ -47,7 +47,7 @@ class ClosedForm : public MatteMethod {
   ClosedForm(Device d, const ClosedFormOptions& o) : device_(d), opt_(o) {
     // closed_form_matte refuses it too, but only at the first frame: refuse before any output.
     if (d != Device::CPU && o.solver == ClosedFormSolver::Global)
-      throw UsageError("closed-form:solver=global runs on the CPU only (use --backend cpu)");
+      throw UsageError("closed-form:solver=global runs on the CPU only (use --backend cpu, or solver=global-cg)");
   }
   std::vector<MatteOutput> push(const Frame& raw, const matting::ForegroundResult& r) override {
     const auto t0 = Clock::now();
@@ -167,7 +167,7 @@ std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device d
   throw UsageError("unknown matting method '" + name +
                    "' (temporal, closed-form, bgsub, freecam, info-flow; temporal:key=value:... "
                    "sets temporal matting options, e.g. temporal:previous_alpha_weight=0; closed-form:solver=global "
-                   "is Levin's exact per-frame solve)");
+                   "is Levin's exact per-frame solve (CPU), closed-form:solver=global-cg the same by CG (CPU, CUDA))");
 }
 
 }  // namespace t3d::eval

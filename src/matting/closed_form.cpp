@@ -22,6 +22,8 @@ void validate(const ClosedFormOptions& o) {
   if (o.max_margin < o.margin || o.max_margin > 64)
     throw UsageError(std::string("closed-form") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("closed-form: max_iter must be in [1, 100000]");
+  if (o.max_iter_global < 1 || o.max_iter_global > 100000)
+    throw UsageError("closed-form: max_iter_global must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("closed-form: tol must be positive");
   if (o.passes < 1 || o.passes > 2) throw UsageError("closed-form: passes must be 1 or 2");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
@@ -32,18 +34,21 @@ ClosedFormOptions parse_closed_form_options(const std::string& spec) {
   ClosedFormOptions o;
   o.solver = ClosedFormSolver::Blocks;
   for_each_method_option(spec, "closed-form", [&](const MethodOption& m) {
-    if (m.key == "solver" && (m.text == "global" || m.text == "blocks"))
-      o.solver = m.text == "global" ? ClosedFormSolver::Global : ClosedFormSolver::Blocks;
+    if (m.key == "solver" && m.text == "global") o.solver = ClosedFormSolver::Global;
+    else if (m.key == "solver" && m.text == "global-cg") o.solver = ClosedFormSolver::GlobalCg;
+    else if (m.key == "solver" && m.text == "blocks") o.solver = ClosedFormSolver::Blocks;
     else if (m.key == "solver")
-      throw UsageError("matting method '" + spec + "': solver must be global or blocks, got '" + m.text + "'");
+      throw UsageError("matting method '" + spec + "': solver must be global, global-cg or blocks, got '" +
+                       m.text + "'");
     else if (m.key == "margin") o.margin = m.whole();
     else if (m.key == "max_margin") o.max_margin = m.whole();
     else if (m.key == "tol") o.tol = m.number();
     else if (m.key == "max_iter") o.max_iter = m.whole();
+    else if (m.key == "max_iter_global") o.max_iter_global = m.whole();
     else if (m.key == "passes") o.passes = m.whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + m.key +
-                       "' (solver, margin, max_margin, tol, max_iter, passes)");
+                       "' (solver, margin, max_margin, tol, max_iter, max_iter_global, passes)");
   });
   validate(o);
   return o;
@@ -135,10 +140,11 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   const Image<std::uint8_t> tri_host = trimap.to(Device::CPU);
   if (o.solver == ClosedFormSolver::Global) {
     if (device != Device::CPU)
-      throw UsageError("closed-form: the global solver runs on the CPU only; use the blocks solver on CUDA");
+      throw UsageError("closed-form: the global solver runs on the CPU only; on CUDA use solver=global-cg (the same system by CG) or blocks");
     return global_solve(img.device() == Device::CPU ? img.clone() : img.to(Device::CPU), tri_host, o);
   }
-  const auto rects = partition_trimap(tri_host.view(), o.partition);
+  const bool whole = o.solver == ClosedFormSolver::GlobalCg;
+  const auto rects = partition_trimap(tri_host.view(), whole ? global_partition() : o.partition);
   const ImageView<const std::uint8_t> tv = tri_host.view();
   PlanOptions po;
   po.margin = o.margin;
@@ -159,9 +165,9 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   SolveParams sp;
   sp.eps = o.epsilon;
   sp.lambda = o.lambda;
-  sp.max_iter = o.max_iter;
+  sp.max_iter = whole ? o.max_iter_global : o.max_iter;
   sp.tol = o.tol;
-  sp.passes = o.passes;
+  sp.passes = whole ? 1 : o.passes;  // one block: no context ring for a second pass to hold
   fill_mk_table(sp, std::sqrt(2.0));
   // Known pixels (and pixels of no block) from the trimap, then every block's unknowns.
   Image<float> alpha(img.width(), img.height(), device);

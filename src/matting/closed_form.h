@@ -5,7 +5,7 @@
 // L the matting Laplacian of 3x3 windows (epsilon 1e-7), D = 1 on known trimap pixels, beta = 1
 // on known foreground. Trimap: 0 background, 255 foreground, any other value unknown.
 //
-// Two solvers:
+// Three solvers:
 //  * Global (CPU only; the reference): one sparse system restricted to the unknowns'
 //    neighbourhood: the windows are all 3x3 windows (fully inside the image) that touch an unknown
 //    pixel, the variables all pixels of those windows (unknowns and the known pixels within 2 px,
@@ -15,6 +15,11 @@
 //  * Blocks (CPU and CUDA): the same Laplacian per block of the thesis' trimap partition (4.5.2),
 //    each block grown by a margin of context, solved by Jacobi-preconditioned CG (block_matting.h);
 //    this is the per-frame GPU baseline and the temporal method without temporal neighbours.
+//  * GlobalCg (CPU and CUDA): Global's system, the whole image as one block of the block solver
+//    (global_partition(), the machinery of temporal:solver=global without its KNN windows), solved
+//    by Jacobi-preconditioned CG from the trimap's labels (0.5 on unknowns) to tol; CUDA on every
+//    multiprocessor at once. It equals Global's alpha up to the CG's tolerance (tested against
+//    the Cholesky solve and across the two backends): Levin's exact solve on the GPU.
 #include <cstdint>
 #include <string>
 
@@ -25,18 +30,21 @@
 
 namespace t3d {
 
-enum class ClosedFormSolver { Global, Blocks };
+enum class ClosedFormSolver { Global, GlobalCg, Blocks };
 
 struct ClosedFormOptions {
   double epsilon = 1e-7;   // colour-line regulariser of each window [0, 1]
   double lambda = 100.0;   // weight of the trimap constraints (0, 1e6]
   ClosedFormSolver solver = ClosedFormSolver::Global;
-  // Blocks solver only:
-  PartitionOptions partition;  // thesis 4.5.2 block sizes
+  // Blocks and GlobalCg solvers (GlobalCg uses max_iter_global):
+  PartitionOptions partition;  // thesis 4.5.2 block sizes (Blocks)
   int margin = 6;              // px of context around each block [0, 32]
   int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
+  // CG iterations of the GlobalCg solve [1, 100000]: it starts cold (no previous frame) on one
+  // system as long as the image's whole band, so it needs more than a block.
+  int max_iter_global = 3000;
   // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
   // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
   int passes = 1;
@@ -44,10 +52,11 @@ struct ClosedFormOptions {
 
 void validate(const ClosedFormOptions& o);  // UsageError naming the option
 
-// Options from a method spec "closed-form:key=value:..." (keys: solver=global|blocks, margin,
-// max_margin, tol, max_iter, passes) or "closed-form" alone. A spec starts from the block solver (the
-// per-frame baseline of `tele3d eval matte`, which runs on both backends); solver=global is
-// Levin's exact solve (CPU only). Validated; UsageError naming the spec and the bad option.
+// Options from a method spec "closed-form:key=value:..." (keys: solver=global|global-cg|blocks,
+// margin, max_margin, tol, max_iter, max_iter_global, passes) or "closed-form" alone. A spec starts
+// from the block solver (the per-frame baseline of `tele3d eval matte`, which runs on both
+// backends); solver=global is Levin's exact solve (CPU only), solver=global-cg the same system by
+// CG on either backend. Validated; UsageError naming the spec and the bad option.
 ClosedFormOptions parse_closed_form_options(const std::string& spec);
 
 // Alpha in [0, 1] (float, on `device`); known trimap pixels get 0 or 1. img and trimap may live

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -37,14 +36,6 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: band_union must be 0, 1 or 2");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
-}
-
-PartitionOptions global_partition() {
-  PartitionOptions p;
-  p.base_width = 640;  // scaled with the image: the whole image at any size
-  p.base_height = 480;
-  p.max_unknowns = std::numeric_limits<int>::max();
-  return p;
 }
 
 TemporalMattingOptions parse_temporal_options(const std::string& spec) {

@@ -70,14 +70,13 @@ enum BandUnion : int {
 };
 
 // The partition of the global solve ("temporal:solver=global", the default since the sixteenth
-// session): one block, the whole image, so one system per frame (L3D over all unknowns of the
-// three frames) instead of the thesis' blocks (solver=blocks: PartitionOptions{}, 32x24 split
-// above 100 unknowns). The CPU solves it like any block; CUDA on every multiprocessor at once
-// (block_matting_cuda.cu). Why the default: the blocks truncate the system (the hair's alpha
-// depends on known pixels beyond any block's context), and the whole-frame solve is both closer
-// to ground truth and faster on the GPU (one cooperative CG instead of a slowest block);
-// measured in src/matting/README.md ("Global solve").
-PartitionOptions global_partition();
+// session) is global_partition() (trimap_blocks.h): one block, the whole image, so one system per
+// frame (L3D over all unknowns of the three frames) instead of the thesis' blocks (solver=blocks:
+// PartitionOptions{}, 32x24 split above 100 unknowns). The CPU solves it like any block; CUDA on
+// every multiprocessor at once (block_matting_cuda.cu). Why the default: the blocks truncate the
+// system (the hair's alpha depends on known pixels beyond any block's context), and the
+// whole-frame solve is both closer to ground truth and faster on the GPU (one cooperative CG
+// instead of a slowest block); measured in src/matting/README.md ("Global solve").
 
 struct TemporalMattingOptions {
   double epsilon = 1e-7;       // colour-line regulariser of each window [0, 1]

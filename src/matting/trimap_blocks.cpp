@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "kernels/matting/matting_impl.h"
@@ -13,6 +14,14 @@ void scaled_block_size(int width, int height, const PartitionOptions& opt, int& 
     throw std::invalid_argument("partition_trimap: block sizes and max_unknowns must be positive");
   bw = std::max(2, int(std::lround(opt.base_width * double(width) / 640.0)));
   bh = std::max(2, int(std::lround(opt.base_height * double(height) / 480.0)));
+}
+
+PartitionOptions global_partition() {
+  PartitionOptions p;
+  p.base_width = 640;  // scaled with the image: the whole image at any size
+  p.base_height = 480;
+  p.max_unknowns = std::numeric_limits<int>::max();
+  return p;
 }
 
 namespace {

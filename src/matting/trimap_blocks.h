@@ -19,6 +19,10 @@ struct PartitionOptions {
   int max_unknowns = 100;  // subdivide while a block holds more unknowns than this [1, ...]
 };
 
+// One block over the whole image at any size (never split): the whole-image system of the global
+// solves (temporal:solver=global, closed-form:solver=global-cg).
+PartitionOptions global_partition();
+
 // The top-level block size for an image of width x height: the base size scaled by
 // width/640 and height/480 (rounded, at least 2 px).
 void scaled_block_size(int width, int height, const PartitionOptions& opt, int& bw, int& bh);

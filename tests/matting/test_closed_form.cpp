@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "core/errors.h"
 #include "device_test.h"
@@ -70,6 +71,45 @@ TEST_P(ClosedFormBlocks, SecondPassApproachesTheGlobalSolve) {
   std::printf("mean |block - global| over %d unknowns: 1 pass %.4f, 2 passes %.4f\n", n, dist[0] / n, dist[1] / n);
   EXPECT_GT(dist[0] / n, 0.01);  // the case has a truncation error to remove
   EXPECT_LT(dist[1], 0.75 * dist[0]);
+}
+
+// solver=global-cg: Levin's system over the whole image by CG, on either backend. Against the
+// Cholesky solve of the same system (an independent solver): converged hard, they agree to the
+// CG's precision; at the defaults (tol 1e-6) to a few 1e-4 (measured on the CPU: mean 1.2e-4,
+// max 5.1e-4 over the unknowns).
+// On CUDA also against the CPU's CG, which runs the same iteration.
+TEST_P(ClosedFormBlocks, GlobalCgSolvesTheCholeskySystem) {
+  const test::SyntheticMatte s = test::soft_disk(128, 96, 30.f, 10.f, 4.f, 6.f);
+  const Image<float> g = closed_form_matte(s.color, s.trimap);
+  const auto mean_and_max = [&](const Image<float>& a, const Image<float>& b) {
+    double sum = 0, worst = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (s.trimap.data()[i] == 128) {
+        const double e = std::abs(double(a.data()[i]) - b.data()[i]);
+        sum += e, worst = std::max(worst, e), ++n;
+      }
+    return std::make_pair(sum / std::max(1, n), worst);
+  };
+  ClosedFormOptions tight;
+  tight.solver = ClosedFormSolver::GlobalCg;
+  tight.tol = 1e-12;
+  tight.max_iter_global = 100000;
+  const auto [mean_tight, max_tight] =
+      mean_and_max(closed_form_matte(on_device(s.color), on_device(s.trimap), tight, device()).to(Device::CPU), g);
+  ClosedFormOptions dflt;
+  dflt.solver = ClosedFormSolver::GlobalCg;
+  const Image<float> a = closed_form_matte(on_device(s.color), on_device(s.trimap), dflt, device()).to(Device::CPU);
+  const auto [mean_d, max_d] = mean_and_max(a, g);
+  std::printf("|global-cg - Cholesky| over the unknowns: tol 1e-12 mean %.2e max %.2e; defaults mean %.2e max %.2e\n",
+              mean_tight, max_tight, mean_d, max_d);
+  EXPECT_LT(max_tight, 1e-4);
+  EXPECT_LT(mean_d, 5e-4);
+  EXPECT_LT(max_d, 2e-3);
+  if (device() != Device::CPU) {
+    const Image<float> c = closed_form_matte(s.color, s.trimap, dflt, Device::CPU);
+    EXPECT_LT(mean_and_max(a, c).second, 1e-5);
+  }
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(ClosedFormBlocks);

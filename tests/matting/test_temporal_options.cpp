@@ -68,12 +68,17 @@ TEST(ClosedFormOptions, SpecStartsFromTheBlockSolverAndSetsItsKeys) {
   EXPECT_DOUBLE_EQ(o.tol, 1e-8);
   EXPECT_EQ(o.margin, d.margin);
   EXPECT_EQ(parse_closed_form_options("closed-form:solver=blocks").solver, ClosedFormSolver::Blocks);
+  const ClosedFormOptions g = parse_closed_form_options("closed-form:solver=global-cg:max_iter_global=500");
+  EXPECT_EQ(g.solver, ClosedFormSolver::GlobalCg);
+  EXPECT_EQ(g.max_iter_global, 500);
+  EXPECT_EQ(g.max_iter, d.max_iter);
 }
 
 TEST(ClosedFormOptions, BadSpecsAreUsageErrors) {
   for (const char* spec : {"temporal", "closed-formx", "closed-form:solver=exact", "closed-form:solver",
                            "closed-form:margin=1.5", "closed-form:no_such_key=1", "closed-form:margin=8:max_margin=6",
-                           "closed-form:tol=abc"})
+                           "closed-form:tol=abc", "closed-form:solver=global-cgx", "closed-form:max_iter_global=0",
+                           "closed-form:max_iter_global=100001"})
     EXPECT_THROW(parse_closed_form_options(spec), UsageError) << spec;
 }
 
