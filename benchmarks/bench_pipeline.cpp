@@ -13,6 +13,7 @@
 
 #include "bench_util.h"
 #include "datasets/generator.h"
+#include "matting/closed_form.h"
 #include "matting/online_matting.h"
 #include "matting/soak.h"
 #include "matting/temporal_matting.h"
@@ -166,6 +167,25 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
   }
 }
 
+// Per-frame closed-form matting of the same actor-1 frames (Levin's whole-image system by CG,
+// solver=global-cg, or the thesis' blocks), device-resident inputs, alpha downloaded: the
+// per-frame baseline beside matting/temporal_actor1_640x480.
+void closed_form_actor(benchmark::State& state, Device d, ClosedFormSolver solver) {
+  const Clip& h = actor_clip();
+  const int n = int(h.color.size());
+  std::vector<Image<Rgb8>> c;
+  std::vector<Image<std::uint8_t>> t;
+  for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
+  ClosedFormOptions o;
+  o.solver = solver;
+  Image<float> host(c[0].width(), c[0].height(), Device::CPU);
+  int step = 0;
+  for (auto _ : state) {
+    const int k = 1 + replay_source(step++, n - 2);  // the frames temporal_actor mattes
+    host.copy_from(closed_form_matte(c[k], t[k], o, d));
+  }
+}
+
 // The host part of a CUDA temporal matting frame on actor-1 trimaps (the band union of the
 // options, if any, made here on the CPU, outside the timing): partition and block plan without
 // windows.
@@ -192,6 +212,12 @@ T3D_BENCH_REGISTER(pipeline)() {
   bench::register_on_devices("pipeline/online_actor1_640x480", online_actor);
   bench::register_on_devices("matting/temporal_actor1_640x480",
                              [](benchmark::State& s, Device d) { temporal_actor(s, d); });
+  bench::register_on_devices("matting/closed_form_global_cg_actor1_640x480", [](benchmark::State& s, Device d) {
+    closed_form_actor(s, d, ClosedFormSolver::GlobalCg);
+  });
+  bench::register_on_devices("matting/closed_form_blocks_actor1_640x480", [](benchmark::State& s, Device d) {
+    closed_form_actor(s, d, ClosedFormSolver::Blocks);
+  });
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_actor1_cg_launch/cuda",
                                  [](benchmark::State& s) { temporal_actor(s, Device::CUDA, bench::cg_launch(s)); })

@@ -22,6 +22,7 @@ void validate(const ClosedFormOptions& o) {
   if (o.max_margin < o.margin || o.max_margin > 64)
     throw UsageError(std::string("closed-form") + ": max_margin must be in [margin, 64]");
   if (o.max_iter < 1 || o.max_iter > 100000) throw UsageError("closed-form: max_iter must be in [1, 100000]");
+  if (!(o.tol_global > 0 && o.tol_global < 1)) throw UsageError("closed-form: tol_global must be in (0, 1)");
   if (o.max_iter_global < 1 || o.max_iter_global > 100000)
     throw UsageError("closed-form: max_iter_global must be in [1, 100000]");
   if (!(o.tol > 0)) throw UsageError("closed-form: tol must be positive");
@@ -44,11 +45,12 @@ ClosedFormOptions parse_closed_form_options(const std::string& spec) {
     else if (m.key == "max_margin") o.max_margin = m.whole();
     else if (m.key == "tol") o.tol = m.number();
     else if (m.key == "max_iter") o.max_iter = m.whole();
+    else if (m.key == "tol_global") o.tol_global = m.number();
     else if (m.key == "max_iter_global") o.max_iter_global = m.whole();
     else if (m.key == "passes") o.passes = m.whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + m.key +
-                       "' (solver, margin, max_margin, tol, max_iter, max_iter_global, passes)");
+                       "' (solver, margin, max_margin, tol, max_iter, tol_global, max_iter_global, passes)");
   });
   validate(o);
   return o;
@@ -166,7 +168,7 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   sp.eps = o.epsilon;
   sp.lambda = o.lambda;
   sp.max_iter = whole ? o.max_iter_global : o.max_iter;
-  sp.tol = o.tol;
+  sp.tol = whole ? o.tol_global : o.tol;
   sp.passes = whole ? 1 : o.passes;  // one block: no context ring for a second pass to hold
   fill_mk_table(sp, std::sqrt(2.0));
   // Known pixels (and pixels of no block) from the trimap, then every block's unknowns.

@@ -17,9 +17,9 @@
 //    this is the per-frame GPU baseline and the temporal method without temporal neighbours.
 //  * GlobalCg (CPU and CUDA): Global's system, the whole image as one block of the block solver
 //    (global_partition(), the machinery of temporal:solver=global without its KNN windows), solved
-//    by Jacobi-preconditioned CG from the trimap's labels (0.5 on unknowns) to tol; CUDA on every
-//    multiprocessor at once. It equals Global's alpha up to the CG's tolerance (tested against
-//    the Cholesky solve and across the two backends): Levin's exact solve on the GPU.
+//    by Jacobi-preconditioned CG from the trimap's labels (0.5 on unknowns) to tol_global; CUDA on
+//    every multiprocessor at once. It equals Global's alpha up to the CG's tolerance (tested
+//    against the Cholesky solve and across the two backends): Levin's exact solve on the GPU.
 #include <cstdint>
 #include <string>
 
@@ -36,15 +36,18 @@ struct ClosedFormOptions {
   double epsilon = 1e-7;   // colour-line regulariser of each window [0, 1]
   double lambda = 100.0;   // weight of the trimap constraints (0, 1e6]
   ClosedFormSolver solver = ClosedFormSolver::Global;
-  // Blocks and GlobalCg solvers (GlobalCg uses max_iter_global):
+  // Blocks and GlobalCg solvers (GlobalCg uses tol_global and max_iter_global):
   PartitionOptions partition;  // thesis 4.5.2 block sizes (Blocks)
   int margin = 6;              // px of context around each block [0, 32]
   int max_margin = 16;         // grown up to this until known FG and BG are inside [margin, 64]
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
-  // CG iterations of the GlobalCg solve [1, 100000]: it starts cold (no previous frame) on one
-  // system as long as the image's whole band, so it needs more than a block.
-  int max_iter_global = 3000;
+  // The GlobalCg solve's CG: it starts cold on one system as long as the image's whole band, and
+  // with epsilon 1e-7 the system is ill-conditioned, so a residual of 1e-6 still leaves alpha
+  // visibly short of the Cholesky solution (actor-1 frames 227-232: dtSSD 1.372 against 1.383,
+  // MAD 1.544 against 1.542); 1e-9 reproduces all four metrics to 4 digits at 1.5x the CPU time.
+  double tol_global = 1e-9;    // (0, 1)
+  int max_iter_global = 30000; // [1, 100000]
   // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
   // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
   int passes = 1;
@@ -53,7 +56,7 @@ struct ClosedFormOptions {
 void validate(const ClosedFormOptions& o);  // UsageError naming the option
 
 // Options from a method spec "closed-form:key=value:..." (keys: solver=global|global-cg|blocks,
-// margin, max_margin, tol, max_iter, max_iter_global, passes) or "closed-form" alone. A spec starts
+// margin, max_margin, tol, max_iter, tol_global, max_iter_global, passes) or "closed-form" alone. A spec starts
 // from the block solver (the per-frame baseline of `tele3d eval matte`, which runs on both
 // backends); solver=global is Levin's exact solve (CPU only), solver=global-cg the same system by
 // CG on either backend. Validated; UsageError naming the spec and the bad option.

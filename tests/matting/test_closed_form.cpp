@@ -75,8 +75,8 @@ TEST_P(ClosedFormBlocks, SecondPassApproachesTheGlobalSolve) {
 
 // solver=global-cg: Levin's system over the whole image by CG, on either backend. Against the
 // Cholesky solve of the same system (an independent solver): converged hard, they agree to the
-// CG's precision; at the defaults (tol 1e-6) to a few 1e-4 (measured on the CPU: mean 1.2e-4,
-// max 5.1e-4 over the unknowns).
+// CG's precision; at the defaults (tol_global 1e-9) to 1e-5; at a loose tol_global of 1e-6 only
+// to a few 1e-4 (measured on the CPU: mean 1.2e-4, max 5.1e-4 over the unknowns).
 // On CUDA also against the CPU's CG, which runs the same iteration.
 TEST_P(ClosedFormBlocks, GlobalCgSolvesTheCholeskySystem) {
   const test::SyntheticMatte s = test::soft_disk(128, 96, 30.f, 10.f, 4.f, 6.f);
@@ -91,24 +91,29 @@ TEST_P(ClosedFormBlocks, GlobalCgSolvesTheCholeskySystem) {
       }
     return std::make_pair(sum / std::max(1, n), worst);
   };
-  ClosedFormOptions tight;
-  tight.solver = ClosedFormSolver::GlobalCg;
-  tight.tol = 1e-12;
-  tight.max_iter_global = 100000;
-  const auto [mean_tight, max_tight] =
-      mean_and_max(closed_form_matte(on_device(s.color), on_device(s.trimap), tight, device()).to(Device::CPU), g);
-  ClosedFormOptions dflt;
-  dflt.solver = ClosedFormSolver::GlobalCg;
-  const Image<float> a = closed_form_matte(on_device(s.color), on_device(s.trimap), dflt, device()).to(Device::CPU);
+  const auto solve = [&](double tol) {
+    ClosedFormOptions o;
+    o.solver = ClosedFormSolver::GlobalCg;
+    if (tol > 0) o.tol_global = tol, o.max_iter_global = 100000;
+    return closed_form_matte(on_device(s.color), on_device(s.trimap), o, device()).to(Device::CPU);
+  };
+  const Image<float> a = solve(0);  // the defaults
+  const auto [mean_tight, max_tight] = mean_and_max(solve(1e-12), g);
   const auto [mean_d, max_d] = mean_and_max(a, g);
-  std::printf("|global-cg - Cholesky| over the unknowns: tol 1e-12 mean %.2e max %.2e; defaults mean %.2e max %.2e\n",
-              mean_tight, max_tight, mean_d, max_d);
-  EXPECT_LT(max_tight, 1e-4);
-  EXPECT_LT(mean_d, 5e-4);
-  EXPECT_LT(max_d, 2e-3);
+  const auto [mean_loose, max_loose] = mean_and_max(solve(1e-6), g);
+  std::printf("|global-cg - Cholesky| over the unknowns (mean, max): tol 1e-12 %.1e %.1e, defaults %.1e %.1e, "
+              "tol 1e-6 %.1e %.1e\n", mean_tight, max_tight, mean_d, max_d, mean_loose, max_loose);
+  EXPECT_LT(max_tight, 1e-6);
+  EXPECT_LT(max_d, 1e-5);
+  EXPECT_LT(max_d, 0.1 * max_loose);  // the loose tolerance is visibly short of the solution
+  EXPECT_LT(mean_loose, 5e-4);
   if (device() != Device::CPU) {
-    const Image<float> c = closed_form_matte(s.color, s.trimap, dflt, Device::CPU);
-    EXPECT_LT(mean_and_max(a, c).second, 1e-5);
+    const Image<float> c = closed_form_matte(s.color, s.trimap, [] {
+      ClosedFormOptions o;
+      o.solver = ClosedFormSolver::GlobalCg;
+      return o;
+    }(), Device::CPU);
+    EXPECT_LT(mean_and_max(a, c).second, 1e-6);
   }
 }
 

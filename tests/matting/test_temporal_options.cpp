@@ -68,9 +68,10 @@ TEST(ClosedFormOptions, SpecStartsFromTheBlockSolverAndSetsItsKeys) {
   EXPECT_DOUBLE_EQ(o.tol, 1e-8);
   EXPECT_EQ(o.margin, d.margin);
   EXPECT_EQ(parse_closed_form_options("closed-form:solver=blocks").solver, ClosedFormSolver::Blocks);
-  const ClosedFormOptions g = parse_closed_form_options("closed-form:solver=global-cg:max_iter_global=500");
+  const ClosedFormOptions g = parse_closed_form_options("closed-form:solver=global-cg:max_iter_global=500:tol_global=1e-8");
   EXPECT_EQ(g.solver, ClosedFormSolver::GlobalCg);
   EXPECT_EQ(g.max_iter_global, 500);
+  EXPECT_DOUBLE_EQ(g.tol_global, 1e-8);
   EXPECT_EQ(g.max_iter, d.max_iter);
 }
 
@@ -78,7 +79,7 @@ TEST(ClosedFormOptions, BadSpecsAreUsageErrors) {
   for (const char* spec : {"temporal", "closed-formx", "closed-form:solver=exact", "closed-form:solver",
                            "closed-form:margin=1.5", "closed-form:no_such_key=1", "closed-form:margin=8:max_margin=6",
                            "closed-form:tol=abc", "closed-form:solver=global-cgx", "closed-form:max_iter_global=0",
-                           "closed-form:max_iter_global=100001"})
+                           "closed-form:max_iter_global=100001", "closed-form:tol_global=1"})
     EXPECT_THROW(parse_closed_form_options(spec), UsageError) << spec;
 }
 
