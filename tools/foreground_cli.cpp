@@ -14,6 +14,9 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
   app.add_option("--background-shadow-min-px", fo.preprocess.background_shadow_min_px,
                  "shadow test: a run this long or longer that lies within the shadow its occluder "
                  "casts on the background model's depth is a shadow on the background (0: off, Yu's)");
+  app.add_option("--temporal-range-steps", fo.preprocess.temporal_range_steps,
+                 "shadow fill: frames t-1/t+1 join the temporal average only within this many disparity steps "
+                 "of frame t's value (0: all three frames, the thesis')");
   app.add_option_function<std::string>(
          "--boundary-kernel",
          [&fo](const std::string& v) {
@@ -75,6 +78,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"vertical_vote", fo.preprocess.vertical_vote},
           {"split_margin_px", fo.preprocess.split_margin_px},
           {"background_shadow_min_px", fo.preprocess.background_shadow_min_px},
+          {"temporal_range_steps", fo.preprocess.temporal_range_steps},
           {"boundary_kernel", matting::to_string(fo.trimap.boundary_kernel)},
           {"depth_interior_radius", fo.trimap.depth_interior_radius},
           {"color_rescue", fo.trimap.color_rescue},

@@ -74,6 +74,7 @@ ForegroundPipeline::ForegroundPipeline(const SequenceInfo& info, ForegroundOptio
   geometry_.fx = info.intrinsics.fx;
   geometry_.baseline_m = info.baseline_m;
   geometry_.depth_scale = info.depth_scale;
+  geometry_.disparity_subpixel = info.disparity_subpixel;
   to_disp_.c = float(double(info.intrinsics.fx) * info.baseline_m * info.disparity_subpixel *
                      info.depth_scale);
 }

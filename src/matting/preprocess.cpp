@@ -20,6 +20,8 @@ void PreprocessOptions::validate() const {
   if (background_shadow_min_px < 0 || background_shadow_min_px > 16)
     throw UsageError("preprocess: background_shadow_min_px must be in 0..16");
   if (!(temporal_sigma > 0.f)) throw UsageError("preprocess: temporal_sigma must be > 0");
+  if (!(temporal_range_steps >= 0.f && temporal_range_steps <= 64.f))
+    throw UsageError("preprocess: temporal_range_steps must be in [0, 64]");
   if (bilateral_radius < 0 || bilateral_radius > kMaxBilateralRadius)
     throw UsageError("preprocess: bilateral_radius must be in 0..4");
   if (!(bilateral_sigma_space > 0.f) || !(bilateral_sigma_color > 0.f))
@@ -57,6 +59,8 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.split_margin_px = opt_.split_margin_px;
   p.bg_min_px = opt_.background_shadow_min_px;  // bg_nmixtures, bg_disp_c: process()
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
+  p.temporal_range_steps = opt_.temporal_range_steps;
+  p.disp_c = g.fx * g.baseline_m * g.disparity_subpixel * g.depth_scale;
   return p;
 }
 

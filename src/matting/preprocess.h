@@ -32,6 +32,12 @@ struct PreprocessOptions {
   // background's depth.
   int background_shadow_min_px = 3;
   float temporal_sigma = 1.f;        // > 0 frames; Gaussian over frames t-1, t, t+1
+  // Ours: [0, 64] disparity steps, 0 = off (the thesis' average of all three frames). A shadow
+  // run's trimmed mean of frame t-1 or t+1 joins the Gaussian average only when it lies within
+  // this many disparity quantization steps of frame t's: where the occluder moved, the pixels
+  // right of the run in the neighbouring frame can be the occluder itself (or another surface),
+  // and averaging them pulls the shadow's depth towards the person (nmd_impl.h NmdRuns).
+  float temporal_range_steps = 2.f;
   bool temporal = true;              // false: frame t alone (no latency, no temporal average)
   int bilateral_radius = 3;          // [0, 4] spatial radius of the noise joint bilateral
   float bilateral_sigma_space = 2.f;  // > 0 px (and frames) of the 3-D distance weight
@@ -44,6 +50,7 @@ struct ShadowGeometry {
   float fx = 580.f;            // px
   float baseline_m = 0.075f;   // projector-camera baseline
   float depth_scale = 1000.f;  // raw units per metre
+  float disparity_subpixel = 8.f;  // disparity quantization steps per px (Kinect v1: 1/8 px)
 };
 
 // Stage 1's depth mixture for the background rule of the shadow test: the model (nullptr: no

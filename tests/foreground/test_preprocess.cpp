@@ -223,6 +223,46 @@ TEST_P(PreprocessTest, ShadowFillIsTheTemporalGaussianOfTrimmedMeans) {
   }
 }
 
+// temporal_range_steps (ours): where the occluder moved into the pixels right of the shadow in
+// frame t+1, that frame's trimmed mean (the occluder's depth, 1 m nearer) stays out of the
+// average; with 0 (the thesis' rule) all three frames enter. References computed here.
+TEST_P(PreprocessTest, ShadowFillLeavesOutANeighbourFrameOfAnotherSurface) {
+  test::BoxScene s;
+  s.width = 120;
+  std::vector<Frame> f;
+  const int wall[2][8] = {{2990, 3004, 2400, 3010, 2996, 3100, 3000, 2950},
+                          {3000, 3006, 3002, 9000, 2998, 3001, 1000, 2997}};
+  for (int t = 0; t < 3; ++t) {
+    f.push_back(s.frame(t, true));
+    const int x0 = s.box_x1 + s.shadow_px();
+    for (int i = 0; i < 8; ++i) f[t].depth(x0 + i, 50) = std::uint16_t(t < 2 ? wall[t][i] : 2000 + i);
+  }
+  const auto trimmed = [](const std::vector<double>& in) {
+    std::vector<double> v = in;
+    std::sort(v.begin(), v.end());
+    double m = 0;
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) m += v[i];
+    return m / double(v.size() - 2);
+  };
+  const double m0 = trimmed({wall[0], wall[0] + 8}), m1 = trimmed({wall[1], wall[1] + 8});
+  const double m2 = trimmed({2000, 2001, 2002, 2003, 2004, 2005, 2006, 2007});
+  const double w = std::exp(-0.5);  // sigma 1 frame, frames t-1 and t+1
+  // Disparity of the three values in steps (1/8 px): frames t-1 and t agree, t+1 does not.
+  const double c = s.fx * s.baseline * 8.0 * s.depth_scale;
+  ASSERT_LT(std::abs(c / m0 - c / m1), 2.0);
+  ASSERT_GT(std::abs(c / m2 - c / m1), 2.0);
+  for (const float steps : {2.f, 0.f}) {
+    PreprocessOptions opt;
+    opt.temporal_range_steps = steps;
+    const auto o = run(Preprocessor{opt}, &f[0], f[1], &f[2], geometry(s), device());
+    const double expected = steps > 0 ? (w * m0 + m1) / (w + 1) : (w * m0 + m1 + w * m2) / (2 * w + 1);
+    for (int x = s.box_x1; x < s.box_x1 + s.shadow_px(); ++x) {
+      ASSERT_EQ(o.cls(x, 50), kClassShadow);
+      ASSERT_NEAR(o.filled(x, 50), expected, 0.5 + 1e-3) << "steps " << steps << " x " << x;
+    }
+  }
+}
+
 TEST_P(PreprocessTest, NoiseFillIsTheJointBilateralOfThreeFrames) {
   // Random valid depths and colours, a 3x3 noise hole; reference in double precision.
   std::mt19937 rng(3);

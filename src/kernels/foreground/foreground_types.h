@@ -100,6 +100,10 @@ struct ShadowParams {
   int vertical_vote;    // 1: the rows above and below vote on a run's class (nmd_impl.h), 0: off
   int split_margin_px;  // >= 0: only the rightmost round(width + margin) px are shadow; < 0: off
   float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
+  // Ours (> 0): frames t-1/t+1 enter a shadow's average only within this many disparity steps of
+  // frame t's value; disparity in steps = disp_c / raw depth. 0: every frame (the thesis).
+  float temporal_range_steps;
+  float disp_c;
   // Background rule (ours, nmd_impl.h run_class), used where a depth model is given: runs of at
   // least bg_min_px (0: off), the model's bg_nmixtures Gaussians per pixel (top-ranked first)
   // in disparity steps c / raw with c = bg_disp_c (DepthToDisparity).

@@ -9,7 +9,8 @@
 // length with the theoretical shadow width fb (1/z_left - 1/z_right) (run_class; ours: or with
 // the shadow on the background model's depth), and fills it:
 //   shadow: trimmed mean (drop min and max) of the N first valid pixels right of the run's last
-//           pixel q0, in frames t-1, t and t+1, combined with Gaussian temporal weights;
+//           pixel q0, in frames t-1, t and t+1, combined with Gaussian temporal weights
+//           (ours: t-1 and t+1 only where they show frame t's surface, same_surface);
 //           a shadow on the background: the background model's depth, pixel by pixel;
 //   noise:  provisionally the same trimmed mean in frame t (or the left neighbour at the image's
 //           right end); NoiseBilateral then replaces it where it has support.
@@ -47,6 +48,16 @@ T3D_HD inline bool trimmed_mean_right(ImageView<const std::uint16_t> d, int x0, 
 T3D_HD inline std::uint16_t round_depth(float v) {
   const float r = v + 0.5f;
   return r >= 65535.f ? std::uint16_t(65535) : std::uint16_t(r);
+}
+
+// Whether a neighbouring frame's fill value zn (raw depth) shows frame t's surface (fill value
+// zc; has_cur: frame t has one): within temporal_range_steps disparity steps (ours; <= 0: always,
+// the thesis' average of all three frames). Where the occluder moved, the pixels right of the run
+// in frame t-1 or t+1 can be the occluder itself, whose depth would pull the shadow's towards it.
+T3D_HD inline bool same_surface(float zn, float zc, bool has_cur, const ShadowParams& p) {
+  if (!has_cur || p.temporal_range_steps <= 0.f) return true;
+  const float dd = p.disp_c / zn - p.disp_c / zc;
+  return (dd < 0.f ? -dd : dd) <= p.temporal_range_steps;
 }
 
 constexpr int kRunNoise = 0, kRunShadow = 1, kRunBackgroundShadow = 2;
@@ -163,16 +174,17 @@ struct NmdRuns {
 
     float value = 0.f;
     if (shadow) {
-      float z, wsum = 0.f, acc = 0.f;
-      if (trimmed_mean_right(cur, q0, y, p.fill_pixels, z)) {
-        acc += p.temporal_w[1] * z;
+      float z, zc = 0.f, wsum = 0.f, acc = 0.f;
+      const bool has_cur = trimmed_mean_right(cur, q0, y, p.fill_pixels, zc);
+      if (has_cur) {
+        acc += p.temporal_w[1] * zc;
         wsum += p.temporal_w[1];
       }
-      if (!prev.empty() && trimmed_mean_right(prev, q0, y, p.fill_pixels, z)) {
+      if (!prev.empty() && trimmed_mean_right(prev, q0, y, p.fill_pixels, z) && same_surface(z, zc, has_cur, p)) {
         acc += p.temporal_w[0] * z;
         wsum += p.temporal_w[0];
       }
-      if (!next.empty() && trimmed_mean_right(next, q0, y, p.fill_pixels, z)) {
+      if (!next.empty() && trimmed_mean_right(next, q0, y, p.fill_pixels, z) && same_surface(z, zc, has_cur, p)) {
         acc += p.temporal_w[2] * z;
         wsum += p.temporal_w[2];
       }
