@@ -35,21 +35,13 @@ Scene make_scene() {
   return s;
 }
 
-void closed_form_blocks(benchmark::State& state, Device d) {
+// Per-frame closed form on device d: the thesis' blocks or Levin's whole-image system by CG.
+void closed_form(benchmark::State& state, Device d, ClosedFormSolver solver) {
   const Scene h = make_scene();
   const Image<Rgb8> c = h.color[1].to(d);
   const Image<std::uint8_t> t = h.trimap[1].to(d);
   ClosedFormOptions o;
-  o.solver = ClosedFormSolver::Blocks;
-  for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
-}
-
-void closed_form_global_cg(benchmark::State& state, Device d) {
-  const Scene h = make_scene();
-  const Image<Rgb8> c = h.color[1].to(d);
-  const Image<std::uint8_t> t = h.trimap[1].to(d);
-  ClosedFormOptions o;
-  o.solver = ClosedFormSolver::GlobalCg;
+  o.solver = solver;
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(c, t, o, d));
 }
 
@@ -100,8 +92,12 @@ void closed_form_global(benchmark::State& state) {
 }
 
 T3D_BENCH_REGISTER(matting)() {
-  bench::register_on_devices("matting/closed_form_blocks_640x480", closed_form_blocks);
-  bench::register_on_devices("matting/closed_form_global_cg_640x480", closed_form_global_cg);
+  bench::register_on_devices("matting/closed_form_blocks_640x480", [](benchmark::State& s, Device d) {
+    closed_form(s, d, ClosedFormSolver::Blocks);
+  });
+  bench::register_on_devices("matting/closed_form_global_cg_640x480", [](benchmark::State& s, Device d) {
+    closed_form(s, d, ClosedFormSolver::GlobalCg);
+  });
   bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
