@@ -142,7 +142,8 @@ Image<float> closed_form_matte(const Image<Rgb8>& img, const Image<std::uint8_t>
   const Image<std::uint8_t> tri_host = trimap.to(Device::CPU);
   if (o.solver == ClosedFormSolver::Global) {
     if (device != Device::CPU)
-      throw UsageError("closed-form: the global solver runs on the CPU only; on CUDA use solver=global-cg (the same system by CG) or blocks");
+      throw UsageError("closed-form: the global solver runs on the CPU only; on CUDA use solver=global-cg "
+                       "(the same system by CG) or blocks");
     return global_solve(img.device() == Device::CPU ? img.clone() : img.to(Device::CPU), tri_host, o);
   }
   const bool whole = o.solver == ClosedFormSolver::GlobalCg;
