@@ -92,6 +92,8 @@ TEST_F(CliMatte, WritesEveryOutputOfEveryFrame) {
   EXPECT_NE(err.find("--boundary-kernel"), std::string::npos) << err;
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --background-shadow-min-px 17", &err), 2);
   EXPECT_NE(err.find("background_shadow_min_px"), std::string::npos) << err;
+  EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --temporal-range-steps -1", &err), 2);
+  EXPECT_NE(err.find("temporal_range_steps"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(fs::path(out) / "trimap" / "000011.png"));
   fs::remove_all(out);
   fs::remove_all(seq);
