@@ -60,7 +60,7 @@ void stage(benchmark::State& state, Device d, int which) {
   matting::BackgroundModel bg;
   matting::TrimapGenerator tri;
   const matting::ShadowGeometry g{580.f, 0.075f, 1000.f};
-  const DepthToDisparity disp{580.f * 0.075f * 8.f * 1000.f};
+  const DepthToDisparity disp = g.disparity();
   Image<std::uint16_t> filled;
   Image<std::uint8_t> cls, mc, md, ahead, deviation, mask, trimap;
   // The depth-gated colour shadow test reads the NMD classes: all valid while learning.
@@ -70,7 +70,7 @@ void stage(benchmark::State& state, Device d, int which) {
     bg.process(f.color, f.depth, disp, mc, md, &all_valid, &ahead);
   }
   // The preprocessing reads the learned depth model (its background rule), as in the pipeline.
-  const matting::DepthBackground model{&bg.depth_model(), bg.options().depth.nmixtures, disp};
+  const matting::DepthBackground model{&bg.depth_model(), bg.options().depth.nmixtures};
   pre.process(&a, b, &c, g, filled, cls, model);
   bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
   synchronize(d);

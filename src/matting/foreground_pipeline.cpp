@@ -75,8 +75,7 @@ ForegroundPipeline::ForegroundPipeline(const SequenceInfo& info, ForegroundOptio
   geometry_.baseline_m = info.baseline_m;
   geometry_.depth_scale = info.depth_scale;
   geometry_.disparity_subpixel = info.disparity_subpixel;
-  to_disp_.c = float(double(info.intrinsics.fx) * info.baseline_m * info.disparity_subpixel *
-                     info.depth_scale);
+  to_disp_ = geometry_.disparity();
 }
 
 void ForegroundPipeline::reset() {
@@ -95,7 +94,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   {
     StageTimer t(opt_.time_stages, d, times_.preprocess);
     // Stage 1's depth model as it stands after frame t-1 (the background rule of the shadow test).
-    const DepthBackground bg{&background_.depth_model(), background_.options().depth.nmixtures, to_disp_};
+    const DepthBackground bg{&background_.depth_model(), background_.options().depth.nmixtures};
     preprocess_.process(prev, cur, next, geometry_, r.depth_filled, r.nmd_class, bg);
   }
   // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks

@@ -57,10 +57,10 @@ ShadowParams Preprocessor::shadow_params(const ShadowGeometry& g) const {
   p.edge_search_px = opt_.edge_search_px;
   p.vertical_vote = opt_.vertical_vote ? 1 : 0;
   p.split_margin_px = opt_.split_margin_px;
-  p.bg_min_px = opt_.background_shadow_min_px;  // bg_nmixtures, bg_disp_c: process()
+  p.bg_min_px = opt_.background_shadow_min_px;  // bg_nmixtures: process()
   for (int i = 0; i < 3; ++i) p.temporal_w[i] = temporal_w_[i];
   p.temporal_range_steps = opt_.temporal_range_steps;
-  p.disp_c = g.fx * g.baseline_m * g.disparity_subpixel * g.depth_scale;
+  p.disp_c = g.disparity().c;
   return p;
 }
 
@@ -93,7 +93,6 @@ void Preprocessor::process(const Frame* prev, const Frame& cur, const Frame* nex
       throw std::invalid_argument("Preprocessor: background depth model on another device");
     bg = background.model->cview();
     sp.bg_nmixtures = background.nmixtures;
-    sp.bg_disp_c = background.to_disp.c;
   }
   nmd_classify_fill(depth[0], depth[1], depth[2], filled.view(), nmd_class.view(), bg, sp, d);
   nmd_noise_bilateral(depth, color, nmd_class.cview(), filled.view(), tables_, d);

@@ -51,15 +51,21 @@ struct ShadowGeometry {
   float baseline_m = 0.075f;   // projector-camera baseline
   float depth_scale = 1000.f;  // raw units per metre
   float disparity_subpixel = 8.f;  // disparity quantization steps per px (Kinect v1: 1/8 px)
+  // Raw depth to disparity steps: c / raw with c = fx b subpixel depth_scale (in double, then
+  // rounded once). Stage 1's depth model is kept in these units, so the one constant serves the
+  // model, the shadow test's background rule and the fill's temporal range test.
+  DepthToDisparity disparity() const {
+    return {float(double(fx) * baseline_m * disparity_subpixel * depth_scale)};
+  }
 };
 
 // Stage 1's depth mixture for the background rule of the shadow test: the model (nullptr: no
-// rule; on the frames' device), its Gaussians per pixel and its raw-depth-to-disparity constant.
-// The pipeline passes the model as it stands before the current frame's update.
+// rule; on the frames' device) and its Gaussians per pixel, in the disparity units of the
+// geometry passed beside it (ShadowGeometry::disparity). The pipeline passes the model as it
+// stands before the current frame's update.
 struct DepthBackground {
   const Image<Gauss1>* model = nullptr;
   int nmixtures = 0;
-  DepthToDisparity to_disp{0.f};
 };
 
 class Preprocessor {

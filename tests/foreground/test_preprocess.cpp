@@ -23,8 +23,6 @@ struct Out {
   Image<std::uint8_t> cls;
 };
 
-// The raw-depth-to-disparity constant of geometry g (Kinect: 1/8 px steps).
-DepthToDisparity disparity(const ShadowGeometry& g) { return {g.fx * g.baseline_m * 8.f * g.depth_scale}; }
 
 // model (nullptr: none): a depth mixture of `nmixtures` Gaussians per pixel, uploaded to d.
 Out run(const Preprocessor& p, const Frame* prev, const Frame& cur, const Frame* next,
@@ -39,7 +37,7 @@ Out run(const Preprocessor& p, const Frame* prev, const Frame& cur, const Frame*
   Frame a = up(prev), b = up(&cur), c = up(next);
   Out o;
   const Image<Gauss1> m = model ? model->to(d) : Image<Gauss1>();
-  const matting::DepthBackground bg{model ? &m : nullptr, nmixtures, disparity(g)};
+  const matting::DepthBackground bg{model ? &m : nullptr, nmixtures};
   p.process(prev ? &a : nullptr, b, next ? &c : nullptr, g, o.filled, o.cls, bg);
   o.filled = o.filled.to(Device::CPU);
   o.cls = o.cls.to(Device::CPU);
@@ -333,7 +331,7 @@ TEST_P(PreprocessTest, BackgroundRuleMakesAGapInShadowAShadowOnTheWall) {
       f.color(x, y) = {90, 90, 90};
       f.depth(x, y) = x >= x0 && x < x0 + gap[y / 8] ? 0 : near;
       const bool known = y < 24;  // rows 24-31: no background Gaussian yet (weight 0)
-      model(x, y) = Gauss1{1.f, known ? 1.f : 0.f, known ? disparity(g)(wall) : 0.f, 4.f};
+      model(x, y) = Gauss1{1.f, known ? 1.f : 0.f, known ? g.disparity()(wall) : 0.f, 4.f};
     }
   PreprocessOptions opt;
   opt.vertical_vote = false;  // the scanline rule alone

@@ -32,10 +32,10 @@ void tally(const std::string& scene, matting::PreprocessOptions a, matting::Prep
   g.frames = frames;
   auto gen = synth::make_generator(scene, g);
   const SequenceInfo& info = gen->info();
-  const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale};
+  const matting::ShadowGeometry geo{info.intrinsics.fx, info.baseline_m, info.depth_scale,
+                                    info.disparity_subpixel};
   a.temporal = b.temporal = false;
-  const DepthToDisparity to_disp{float(info.intrinsics.fx * info.baseline_m * info.disparity_subpixel *
-                                       info.depth_scale)};
+  const DepthToDisparity to_disp = geo.disparity();
   Image<Gauss1> model;
   if (b_background) {
     synth::SynthFrame f0;
@@ -47,7 +47,7 @@ void tally(const std::string& scene, matting::PreprocessOptions a, matting::Prep
         model(x, y) = Gauss1{1.f, raw ? 1.f : 0.f, raw ? to_disp(raw) : 0.f, 4.f};
       }
   }
-  const matting::DepthBackground background{b_background ? &model : nullptr, 1, to_disp};
+  const matting::DepthBackground background{b_background ? &model : nullptr, 1};
   for (int i : at) {
     synth::SynthFrame f;
     gen->render(i, f, {true, false, false});

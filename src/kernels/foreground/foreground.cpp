@@ -92,7 +92,7 @@ void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std:
   if (p.fill_pixels < 1 || p.fill_pixels > kMaxFillPixels)
     throw std::invalid_argument("nmd_classify_fill: fill_pixels must be in 1..16");
   if (!background.empty() &&
-      (p.bg_nmixtures < 1 || p.bg_nmixtures > kMaxMixtures || !(p.bg_disp_c > 0.f) ||
+      (p.bg_nmixtures < 1 || p.bg_nmixtures > kMaxMixtures || !(p.disp_c > 0.f) ||
        background.width != cur.width * p.bg_nmixtures || background.height != cur.height))
     throw std::invalid_argument("nmd_classify_fill: background model size or disparity constant");
   T3D_DISPATCH(device, nmd_classify_fill, prev, cur, next, filled, nmd_class, background, p);

@@ -101,15 +101,15 @@ struct ShadowParams {
   int split_margin_px;  // >= 0: only the rightmost round(width + margin) px are shadow; < 0: off
   float temporal_w[3];  // Gaussian weights of frames t-1, t, t+1 (host table)
   // Ours (> 0): frames t-1/t+1 enter a shadow's average only within this many disparity steps of
-  // frame t's value; disparity in steps = disp_c / raw depth. 0: every frame (the thesis).
+  // frame t's value. 0: every frame (the thesis).
   float temporal_range_steps;
+  // Disparity in steps = disp_c / raw depth (DepthToDisparity's constant): the temporal range
+  // test's units and those of the depth model below.
   float disp_c;
   // Background rule (ours, nmd_impl.h run_class), used where a depth model is given: runs of at
-  // least bg_min_px (0: off), the model's bg_nmixtures Gaussians per pixel (top-ranked first)
-  // in disparity steps c / raw with c = bg_disp_c (DepthToDisparity).
+  // least bg_min_px (0: off), the model's bg_nmixtures Gaussians per pixel (top-ranked first).
   int bg_min_px;
   int bg_nmixtures;
-  float bg_disp_c;
 };
 
 // Noise filling by a spatio-temporal joint bilateral filter (thesis 4.3.2 case 2). The tables

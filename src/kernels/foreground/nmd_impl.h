@@ -112,7 +112,7 @@ T3D_HD inline int run_class(ImageView<const std::uint16_t> cur, ImageView<const 
     }
   }
   if (!known) return kRunNoise;
-  const float px_per_step = p.fb_px_m * p.depth_scale / p.bg_disp_c;
+  const float px_per_step = p.fb_px_m * p.depth_scale / p.disp_c;
   const float width_bg = p.fb_px_m / zl - d_bg * px_per_step;
   return width_bg >= p.min_width_px && float(len) <= width_bg + 1.f ? kRunBackgroundShadow
                                                                        : kRunNoise;
@@ -216,7 +216,7 @@ struct NmdRuns {
       std::uint16_t v = split ? cur(x - 1, y) : out;
       if (on_background) {
         const Gauss1& g = background.row(y)[i * p.bg_nmixtures];
-        if (g.weight > 0.f && g.mean > 0.f) v = round_depth(p.bg_disp_c / g.mean);
+        if (g.weight > 0.f && g.mean > 0.f) v = round_depth(p.disp_c / g.mean);
       }
       filled(i, y) = v;
       cls(i, y) = split ? std::uint8_t(kClassNoise) : c;
