@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "datasets/generator.h"
+#include "kernels/foreground/foreground.h"
 #include "matting/background_model.h"
 #include "matting/trimap.h"
 
@@ -73,5 +74,36 @@ TEST(MorphologyPeer, DiamondErosionAndDilationMatchOpenCv) {
       const int e = er.at<std::uint8_t>(y, x), d = di.at<std::uint8_t>(y, x);
       const int expected = e && d ? 255 : (!e && !d ? 0 : 128);
       ASSERT_EQ(trimap(x, y), expected) << x << "," << y;
+    }
+}
+
+// One diamond step of every radius the trimap uses (1: the 3x3 cross, 2: the 5x5 diamond, 3) on
+// random masks of every density, so that the early exits and the border clamps are all taken.
+TEST(MorphologyPeer, DiamondStepMatchesOpenCvOnRandomMasks) {
+  cv::RNG rng(11);
+  for (int radius = 1; radius <= 3; ++radius)
+    for (double density : {0.02, 0.5, 0.98}) {
+      cv::Mat m(37, 53, CV_8U);
+      for (int y = 0; y < m.rows; ++y)
+        for (int x = 0; x < m.cols; ++x) m.at<std::uint8_t>(y, x) = rng.uniform(0.0, 1.0) < density ? 255 : 0;
+      cv::Mat diamond(2 * radius + 1, 2 * radius + 1, CV_8U, cv::Scalar(0));
+      for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx)
+          if (std::abs(dx) + std::abs(dy) <= radius) diamond.at<std::uint8_t>(dy + radius, dx + radius) = 1;
+      Image<std::uint8_t> in(m.cols, m.rows, Device::CPU), out(m.cols, m.rows, Device::CPU);
+      std::memcpy(in.data(), m.data, in.bytes());
+      for (bool dilate : {false, true}) {
+        cv::Mat ref;
+        if (dilate)
+          cv::dilate(m, ref, diamond, {-1, -1}, 1, cv::BORDER_REPLICATE);
+        else
+          cv::erode(m, ref, diamond, {-1, -1}, 1, cv::BORDER_REPLICATE);
+        morph_diamond(in.cview(), out.view(), radius, dilate, Device::CPU);
+        for (int y = 0; y < m.rows; ++y)
+          for (int x = 0; x < m.cols; ++x)
+            ASSERT_EQ(out(x, y), ref.at<std::uint8_t>(y, x))
+                << "radius " << radius << " density " << density << (dilate ? " dilation" : " erosion") << " at "
+                << x << "," << y;
+      }
     }
 }

@@ -153,7 +153,10 @@ struct MeasuredMask {
 };
 
 // One erosion (dilate = false) or dilation step with the diamond |dx| + |dy| <= radius
-// (radius 2: the 5x5 diamond), clamped borders.
+// (radius 2: the 5x5 diamond), clamped borders. A dilation is decided by the first foreground
+// pixel of the diamond, an erosion by the first background one, so the scan stops there; pixels
+// whose diamond lies inside the image skip the clamps. (The same result as testing every pixel;
+// the CPU spent ~30 % of a trimap frame here before.)
 struct MorphDiamond {
   ImageView<const std::uint8_t> in;
   ImageView<std::uint8_t> out;
@@ -161,16 +164,20 @@ struct MorphDiamond {
   bool dilate;
 
   T3D_HD void operator()(int x, int y) const {
-    bool any = false, all = true;
-    for (int dy = -radius; dy <= radius; ++dy) {
+    const bool inside = x >= radius && y >= radius && x + radius < in.width && y + radius < in.height;
+    bool decided = false;  // a pixel of the diamond is foreground (dilation) / background (erosion)
+    for (int dy = -radius; dy <= radius && !decided; ++dy) {
       const int ady = dy < 0 ? -dy : dy;
+      const std::uint8_t* row = in.row(inside ? y + dy : clampi(y + dy, 0, in.height - 1));
       for (int dx = -(radius - ady); dx <= radius - ady; ++dx) {
-        const int m = mask_at(in, x + dx, y + dy);
-        any = any || m;
-        all = all && m;
+        const int xx = inside ? x + dx : clampi(x + dx, 0, in.width - 1);
+        if ((row[xx] != 0) == dilate) {
+          decided = true;
+          break;
+        }
       }
     }
-    out(x, y) = (dilate ? any : all) ? 255 : 0;
+    out(x, y) = decided == dilate ? 255 : 0;
   }
 };
 

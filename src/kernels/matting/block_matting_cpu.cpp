@@ -1,6 +1,7 @@
 // CPU backend of the block solver: windows assembled in parallel, then one Jacobi-PCG per block
 // (blocks spread over OpenMP threads), the same algorithm, order of window application and
-// stopping rule as block_matting_cuda.cu.
+// stopping rule as block_matting_cuda.cu; the image system (one block) is assembled and solved
+// row-parallel instead (image_cg_cpu.h).
 #include <algorithm>
 #include <cmath>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include "core/parallel_for_cpu.h"
 #include "kernels/matting/block_matting.h"
 #include "kernels/matting/block_cg_impl.h"
+#include "kernels/matting/image_cg_cpu.h"
 
 namespace t3d::cpu {
 
@@ -69,6 +71,56 @@ void dump_block_system(const char* path, const BlockDump& s, int num_vars) {
     }
   }
   std::fclose(fo);
+}
+
+// Jacobi-PCG of one block (variables o .. o + n), matrix-free: each iteration applies the
+// block's windows in order (the order of block_matting_cuda.cu's cg_block).
+CgState block_cg(const BlockDesc& blk, int n, int o, const std::vector<int>& idx, const std::vector<double>& coef,
+                 const std::vector<int>& cslot, std::size_t stride, const std::vector<char>& dense,
+                 const std::vector<double>& d, const std::vector<double>& b, std::vector<double>& x,
+                 std::vector<double>& r, std::vector<double>& z, std::vector<double>& p, std::vector<double>& ap,
+                 std::vector<double>& dinv, const SolveParams& params) {
+  const int w0 = blk.win_offset, w1 = blk.win_offset + blk.win_count;
+  // Jacobi preconditioner: D + diag(L).
+  for (int i = o; i < o + n; ++i) dinv[i] = d[i];
+  for (int w = w0; w < w1; ++w)
+    for (int i = 0; i < kWin; ++i) {
+      const int v = idx[std::size_t(w) * kWin + i];
+      if (v >= 0) dinv[v] += window_diagonal(&coef[cslot[w] * stride], dense[w], i);
+    }
+  for (int i = o; i < o + n; ++i) dinv[i] = dinv[i] > 0 ? 1.0 / dinv[i] : 0.0;
+  auto matvec = [&](const double* in, double* out) {
+    for (int i = o; i < o + n; ++i) out[i] = d[i] * in[i];
+    for (int w = w0; w < w1; ++w)
+      apply_window_record(&idx[std::size_t(w) * kWin], &coef[cslot[w] * stride], dense[w], in,
+                          [&](int v, double val) { out[v] += val; });
+  };
+  auto dot = [&](const double* a, const double* c) {
+    double s = 0;
+    for (int i = o; i < o + n; ++i) s += a[i] * c[i];
+    return s;
+  };
+  CgState st;
+  matvec(x.data(), ap.data());
+  for (int i = o; i < o + n; ++i) {
+    r[i] = b[i] - ap[i];
+    z[i] = dinv[i] * r[i];
+    p[i] = z[i];
+  }
+  st.init(dot(b.data(), b.data()), dot(r.data(), z.data()), dot(r.data(), r.data()), params);
+  while (st.running(params)) {
+    matvec(p.data(), ap.data());
+    const double a = st.step_length(dot(p.data(), ap.data()));
+    if (a == 0) break;
+    for (int i = o; i < o + n; ++i) {
+      x[i] += a * p[i];
+      r[i] -= a * ap[i];
+      z[i] = dinv[i] * r[i];
+    }
+    const double beta = st.next(dot(r.data(), z.data()), dot(r.data(), r.data()));
+    for (int i = o; i < o + n; ++i) p[i] = z[i] + beta * p[i];
+  }
+  return st;
 }
 
 }  // namespace
@@ -155,9 +207,14 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   std::vector<char> dense(nw);
   for (int w = 0; w < nw; ++w) dense[w] = window_is_dense(plan.windows[w].kind, params);
   const auto t_windows = std::chrono::steady_clock::now();
+  // The image system (the global solve) is one block: its CG runs row-parallel on the assembled
+  // matrix (image_cg_cpu.h), with its own vectors; any other plan spreads its blocks over the
+  // threads, one matrix-free CG each (cache-resident blocks).
+  const bool image = is_image_system(plan, W, H);
   x.assign(plan.num_vars, 0.0);
-  std::vector<double> d(plan.num_vars), b(plan.num_vars), r(plan.num_vars), z(plan.num_vars),
-      p(plan.num_vars), ap(plan.num_vars), dinv(plan.num_vars);
+  const std::size_t cg_vars = image ? 0 : std::size_t(plan.num_vars);
+  std::vector<double> d(plan.num_vars), b(plan.num_vars), r(cg_vars), z(cg_vars), p(cg_vars), ap(cg_vars),
+      dinv(cg_vars);
   const int nb = int(plan.blocks.size());
   int max_it = 0;
   double max_res = 0;
@@ -168,15 +225,15 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   std::vector<int> block_iter(profile >= 2 ? nb : 0);
   const char* dump_path = std::getenv("T3D_MATTING_DUMP");
   static double dumped_cost = 0;  // (the process's costliest block so far)
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res)
+  const WindowRecords records{idx.data(), coef.data(), cslot.data(), stride, dense.data(), 0, 0};
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res) if (!image)
   for (int bi = 0; bi < nb; ++bi) {
     const BlockDesc& blk = plan.blocks[bi];
     const int n = frames.count * blk.ew * blk.eh;
     const int o = blk.var_offset;
-    // The image system (the global solve): the CG runs over the variables some window touches
-    // (ascending), every other one is its trimap constraint alone, d x = b, solved here; as the
-    // CUDA backend does (block_matting_cuda.cu, cg_block's kActive).
-    const bool image = is_image_system(plan, W, H);
+    // The image system: the CG runs over the variables some window touches (ascending), every
+    // other one is its trimap constraint alone, d x = b, solved here; as the CUDA backend does
+    // (block_matting_cuda.cu, cg_block's kActive).
     std::vector<int> act;
     std::vector<char> on(image ? n : 0, 0);  // is_active of the CUDA backend
     if (image) {
@@ -184,14 +241,15 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
         for (int i = 0; i < kWin; ++i)
           if (idx[std::size_t(w) * kWin + i] >= 0) on[idx[std::size_t(w) * kWin + i] - o] = 1;
       for (int i = 0; i < n; ++i)
-        if (on[i]) act.push_back(i);
+        if (on[i]) act.push_back(o + i);
     }
-    const int na = image ? int(act.size()) : n;  // loops: k < na, variable o + var(k)
-    const auto var = [&](int k) { return image ? act[k] : k; };
-    for (int i = 0; i < n; ++i) variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
-    if (image)
-      for (int i = 0; i < n; ++i)
-        if (!on[i] && d[o + i] > 0) x[o + i] = b[o + i] / d[o + i];
+    // (Within the image system's single block these loops run over the threads; inside the
+    // block loop's threads they run serially.)
+#pragma omp parallel for schedule(static) if (image)
+    for (int i = 0; i < n; ++i) {
+      variable_constraint(blk, frames, params, i, &d[o + i], &b[o + i], &x[o + i]);
+      if (image && !on[i] && d[o + i] > 0) x[o + i] = b[o + i] / d[o + i];
+    }
     for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w) {
       const double pw = prior[std::size_t(w) * 2];
       if (pw == 0) continue;
@@ -201,49 +259,24 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     }
     std::vector<double> x_start;  // the warm start (T3D_MATTING_DUMP)
     if (dump_path) x_start.assign(x.begin() + o, x.begin() + o + n);
-    // Jacobi preconditioner: D + diag(L).
-    for (int k = 0; k < na; ++k) dinv[o + var(k)] = d[o + var(k)];
-    for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
-      for (int i = 0; i < kWin; ++i) {
-        const int v = idx[std::size_t(w) * kWin + i];
-        if (v >= 0) dinv[v] += window_diagonal(&coef[cslot[w] * stride], dense[w], i);
-      }
-    for (int k = 0; k < na; ++k) {
-      const int i = o + var(k);
-      dinv[i] = dinv[i] > 0 ? 1.0 / dinv[i] : 0.0;
-    }
-    auto matvec = [&](const double* in, double* out) {
-      for (int k = 0; k < na; ++k) out[o + var(k)] = d[o + var(k)] * in[o + var(k)];
-      for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
-        apply_window_record(&idx[std::size_t(w) * kWin], &coef[cslot[w] * stride], dense[w], in,
-                            [&](int v, double val) { out[v] += val; });
-    };
-    auto dot = [&](const double* a, const double* c) {
-      double s = 0;
-      for (int k = 0; k < na; ++k) s += a[o + var(k)] * c[o + var(k)];
-      return s;
-    };
     CgState st;
-    matvec(x.data(), ap.data());
-    for (int k = 0; k < na; ++k) {
-      const int i = o + var(k);
-      r[i] = b[i] - ap[i];
-      z[i] = dinv[i] * r[i];
-      p[i] = z[i];
-    }
-    st.init(dot(b.data(), b.data()), dot(r.data(), z.data()), dot(r.data(), r.data()), params);
-    while (st.running(params)) {
-      matvec(p.data(), ap.data());
-      const double a = st.step_length(dot(p.data(), ap.data()));
-      if (a == 0) break;
-      for (int k = 0; k < na; ++k) {
-        const int i = o + var(k);
-        x[i] += a * p[i];
-        r[i] -= a * ap[i];
-        z[i] = dinv[i] * r[i];
-      }
-      const double beta = st.next(dot(r.data(), z.data()), dot(r.data(), r.data()));
-      for (int k = 0; k < na; ++k) p[o + var(k)] = z[o + var(k)] + beta * p[o + var(k)];
+    if (image) {
+      WindowRecords rw = records;
+      rw.w0 = blk.win_offset;
+      rw.w1 = blk.win_offset + blk.win_count;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ActiveCsr a = assemble_active_csr(rw, act, plan.num_vars, d.data());
+      const auto t1 = std::chrono::steady_clock::now();
+      st = solve_active_csr(a, act, b.data(), x.data(), params);
+      using ms = std::chrono::duration<double, std::milli>;
+      if (profile >= 1)
+        std::fprintf(stderr,
+                     "matting profile: image system set-up %.3f ms, %zu active variables, %zu nonzeros, "
+                     "assembly %.3f ms, CG %.3f ms\n",
+                     ms(t0 - t_windows).count(), act.size(), a.col.size(), ms(t1 - t0).count(),
+                     ms(std::chrono::steady_clock::now() - t1).count());
+    } else {
+      st = block_cg(blk, n, o, idx, coef, cslot, stride, dense, d, b, x, r, z, p, ap, dinv, params);
     }
     max_it = std::max(max_it, st.iter);
     if (profile >= 2) block_iter[bi] = st.iter;
@@ -260,7 +293,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       }
     }
     max_res = std::max(max_res, st.relative_residual());
-    write_block_alpha(blk, frames, x.data(), alpha);
+#pragma omp parallel for schedule(static) if (image)
+    for (int k = 0; k < blk.rw * blk.rh; ++k) write_block_pixel(blk, frames, x.data(), alpha, k);
   }
   const auto t_end = std::chrono::steady_clock::now();
   stats.windows_ms = std::chrono::duration<double, std::milli>(t_windows - t_start).count();
