@@ -99,7 +99,9 @@ TEST(ImageCg, AssembledMatrixIsTheWindowProduct) {
   for (std::size_t k = 0; k < s.act.size(); ++k) {
     double y = 0;
     for (int e = a.row_ptr[k]; e < a.row_ptr[k + 1]; ++e) {
-      if (e > a.row_ptr[k]) ASSERT_LT(a.col[e - 1], a.col[e]) << "columns sorted and distinct";
+      if (e > a.row_ptr[k]) {
+        ASSERT_LT(a.col[e - 1], a.col[e]) << "columns sorted and distinct";
+      }
       y += a.val[e] * x[s.act[a.col[e]]];
     }
     EXPECT_NEAR(y, ref[s.act[k]], 1e-11 * (1 + std::abs(ref[s.act[k]]))) << "row " << k;
