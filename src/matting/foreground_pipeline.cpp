@@ -75,7 +75,6 @@ ForegroundPipeline::ForegroundPipeline(const SequenceInfo& info, ForegroundOptio
   geometry_.baseline_m = info.baseline_m;
   geometry_.depth_scale = info.depth_scale;
   geometry_.disparity_subpixel = info.disparity_subpixel;
-  to_disp_ = geometry_.disparity();
 }
 
 void ForegroundPipeline::reset() {
@@ -103,7 +102,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   Image<std::uint8_t>* deviation = opt_.trimap.detail_margin > 0 ? &r.color_deviation : nullptr;
   {
     StageTimer t(opt_.time_stages, d, times_.background);
-    background_.process(cur.color, r.depth_filled, to_disp_, r.mask_color, r.mask_depth,
+    background_.process(cur.color, r.depth_filled, geometry_.disparity(), r.mask_color, r.mask_depth,
                         &r.nmd_class, ahead, deviation, &hold_);
   }
   {

@@ -65,7 +65,6 @@ class ForegroundPipeline {
   SequenceInfo info_;
   int background_frames_;
   ShadowGeometry geometry_;
-  DepthToDisparity to_disp_{};
   BackgroundModel background_;
   Preprocessor preprocess_;
   TrimapGenerator trimap_;

@@ -225,7 +225,6 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   std::vector<int> block_iter(profile >= 2 ? nb : 0);
   const char* dump_path = std::getenv("T3D_MATTING_DUMP");
   static double dumped_cost = 0;  // (the process's costliest block so far)
-  const WindowRecords records{idx.data(), coef.data(), cslot.data(), stride, dense.data(), 0, 0};
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_it, max_res) if (!image)
   for (int bi = 0; bi < nb; ++bi) {
     const BlockDesc& blk = plan.blocks[bi];
@@ -261,9 +260,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     if (dump_path) x_start.assign(x.begin() + o, x.begin() + o + n);
     CgState st;
     if (image) {
-      WindowRecords rw = records;
-      rw.w0 = blk.win_offset;
-      rw.w1 = blk.win_offset + blk.win_count;
+      const WindowRecords rw{idx.data(), coef.data(), cslot.data(), stride, dense.data(), blk.win_offset,
+                             blk.win_offset + blk.win_count};
       const auto t0 = std::chrono::steady_clock::now();
       const ActiveCsr a = assemble_active_csr(rw, act, plan.num_vars, d.data());
       const auto t1 = std::chrono::steady_clock::now();

@@ -47,10 +47,6 @@ void gather_row(const WindowRecords& w, const std::vector<int>& pos, const std::
     for (std::size_t f = e; f > 0 && row[f - 1].first > row[f].first; --f) std::swap(row[f - 1], row[f]);
 }
 
-// Dot products are summed over fixed chunks of rows, the partial sums added in chunk order: the
-// same value for any number of threads.
-constexpr int kChunk = 1024;
-
 }  // namespace
 
 ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars,
@@ -121,6 +117,10 @@ ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& ac
   }
   return a;
 }
+
+// Dot products are summed over fixed chunks of rows, the partial sums added in chunk order: the
+// same value for any number of threads.
+constexpr int kChunk = 1024;
 
 CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const double* b_global,
                          double* x_global, const SolveParams& p) {
