@@ -188,6 +188,46 @@ TEST(BlockSolverFactored, CpuSolveWithFactoredRecordsMatchesDenseSolve) {
   EXPECT_LT(worst_against_dense_solve(plan, f, p, x), 1e-5);
 }
 
+// The CPU solver keeps its vectors between frames (solve_workspace_cpu.h): a solver that has solved
+// other systems before, larger and smaller, image systems and block plans, gives every system
+// the alpha and solution of a fresh solver, bit for bit (a stale element read anywhere would
+// show here).
+TEST(BlockSolverWorkspace, ReusedWorkspaceSolvesLikeAFreshOne) {
+  struct Case {
+    int w, h;
+    bool global;
+  };
+  const Case cases[] = {{64, 48, true}, {48, 36, false}, {32, 24, true}, {64, 48, false}, {48, 36, true}};
+  BlockMattingSolver reused;
+  for (const Case& c : cases) {
+    const Seq s = noisy_sequence(c.w, c.h, 4.f);
+    TemporalMattingOptions o;
+    if (c.global) o.partition = global_partition();
+    else {
+      o.partition.base_width = c.w * 5 / 4;
+      o.partition.base_height = c.h * 5 / 4;
+    }
+    const ImageView<const std::uint8_t> tv[3] = {s.f[0].trimap.cview(), s.f[1].trimap.cview(),
+                                                 s.f[2].trimap.cview()};
+    const BlockPlan plan =
+        build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, plan_options(o, Device::CPU));
+    ASSERT_EQ(is_image_system(plan, c.w, c.h), c.global) << c.w << "x" << c.h;
+    const Frames f = host_frames(s);
+    SolveParams p;
+    fill_mk_table(p, o.sigma);
+    Image<float> a_reused(c.w, c.h, 0.f), a_fresh(c.w, c.h, 0.f);
+    reused.solve(plan, f, p, a_reused.view(), Device::CPU);
+    BlockMattingSolver fresh;
+    fresh.solve(plan, f, p, a_fresh.view(), Device::CPU);
+    const std::vector<double> x_reused = reused.last_solution(), x_fresh = fresh.last_solution();
+    ASSERT_EQ(x_reused.size(), x_fresh.size());
+    for (std::size_t i = 0; i < x_fresh.size(); ++i)
+      ASSERT_EQ(x_reused[i], x_fresh[i]) << c.w << "x" << c.h << (c.global ? " global" : " blocks") << ", variable " << i;
+    for (int y = 0; y < c.h; ++y)
+      for (int x = 0; x < c.w; ++x) ASSERT_EQ(a_reused(x, y), a_fresh(x, y)) << "pixel " << x << "," << y;
+  }
+}
+
 // T3D_MATTING_DUMP (the offline preconditioner study's input) writes the system the CPU solved:
 // the dumped matrix, right-hand side and solution equal the dense oracle's for that block.
 TEST(BlockSolverDump, DumpedSystemIsTheSolvedBlocksSystem) {

@@ -6,6 +6,7 @@
 #include "core/dispatch.h"
 #include "core/image.h"
 #include "core/memory.h"
+#include "kernels/matting/solve_workspace_cpu.h"
 
 namespace t3d {
 
@@ -85,7 +86,8 @@ void BlockMattingSolver::solve(const BlockPlan& plan, const kernels::matting::Fr
   stats_ = {};
   require_device(device);
   if (device == Device::CPU) {
-    cpu::solve_blocks(plan, frames, params, alpha, host_x_, stats_);
+    if (!cpu_) cpu_ = std::make_unique<cpu::SolveWorkspace>();
+    cpu::solve_blocks(plan, frames, params, alpha, host_x_, stats_, *cpu_);
     return;
   }
 #ifdef TELE3D_WITH_CUDA

@@ -7,6 +7,7 @@
 // iteration limit and tolerance, so they agree to rounding (tests: 1e-4 max abs); the CPU applies
 // each window's Laplacian from its dense triangle, the GPU (by default) from its factored form,
 // the same matrix to rounding (matting_impl.h says why).
+#include <memory>
 #include <vector>
 
 #include "core/device.h"
@@ -14,6 +15,10 @@
 #include "kernels/matting/matting_impl.h"
 
 namespace t3d {
+
+namespace cpu {
+struct SolveWorkspace;  // solve_workspace_cpu.h
+}
 
 // Everything the solver needs for one frame, built on the host from the trimap partition.
 struct BlockPlan {
@@ -93,6 +98,7 @@ class BlockMattingSolver {
 
  private:
   std::vector<double> host_x_;
+  std::unique_ptr<cpu::SolveWorkspace> cpu_;  // the CPU backend's vectors, kept between frames
   BlockSolveStats stats_;
   CudaCgLaunch launch_;
   CudaWorkspace* cuda_ = nullptr;  // device buffers, kept between frames (CUDA builds)
@@ -120,7 +126,10 @@ void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
                   const kernels::matting::SolveParams& params, ImageView<float> alpha,
-                  std::vector<double>& x, BlockSolveStats& stats);
+                  std::vector<double>& x, BlockSolveStats& stats, SolveWorkspace& ws);
+void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
+                  const kernels::matting::SolveParams& params, ImageView<float> alpha,
+                  std::vector<double>& x, BlockSolveStats& stats);  // with a fresh workspace
 }
 namespace cuda {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);

@@ -12,6 +12,7 @@
 #include "kernels/matting/block_matting.h"
 #include "kernels/matting/block_cg_impl.h"
 #include "kernels/matting/image_cg_cpu.h"
+#include "kernels/matting/solve_workspace_cpu.h"
 
 namespace t3d::cpu {
 
@@ -127,18 +128,29 @@ CgState block_cg(const BlockDesc& blk, int n, int o, const std::vector<int>& idx
 
 void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
                   ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats) {
+  SolveWorkspace ws;
+  solve_blocks(plan, frames, params, alpha, x, stats, ws);
+}
+
+void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams& params,
+                  ImageView<float> alpha, std::vector<double>& x, BlockSolveStats& stats, SolveWorkspace& ws) {
   const auto t_start = std::chrono::steady_clock::now();
   const int nw = int(plan.windows.size());
-  std::vector<int> idx(std::size_t(nw) * kWin);
-  std::vector<double> prior(std::size_t(nw) * 2);
+  // (Every element is written below before it is read; resize only keeps the capacity.)
+  std::vector<int>& idx = ws.idx;
+  idx.resize(std::size_t(nw) * kWin);
+  std::vector<double>& prior = ws.prior;
+  prior.resize(std::size_t(nw) * 2);
   // KNN neighbours once per (frame, pixel), searched over the image: the blocks' extended
   // rectangles overlap (every pixel lies in ~3 of them), and build_window falls back to the
   // in-block search wherever a block's rectangle cuts the search window and the neighbours, so the windows are
   // exactly those of the per-block search (and of the CUDA backend, which searches per window).
   const int W = alpha.width, H = alpha.height;
   const std::size_t plane = std::size_t(W) * H;
-  std::vector<int> slot(plane * frames.count, -1);
-  std::vector<int> knn_pixels;  // t * plane + y * W + x
+  std::vector<int>& slot = ws.slot;
+  slot.assign(plane * frames.count, -1);
+  std::vector<int>& knn_pixels = ws.knn_pixels;  // t * plane + y * W + x
+  knn_pixels.clear();
   for (const WindowDesc& wd : plan.windows)
     if (wd.kind == kKnn) {
       int& s = slot[wd.t * plane + std::size_t(wd.y) * W + wd.x];
@@ -147,7 +159,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
         knn_pixels.push_back(int(wd.t * plane + std::size_t(wd.y) * W + wd.x));
       }
     }
-  std::vector<KnnHits> hits(knn_pixels.size());
+  std::vector<KnnHits>& hits = ws.hits;
+  hits.resize(knn_pixels.size());
   const int nk = int(knn_pixels.size());
 #pragma omp parallel for schedule(dynamic, 64)
   for (int i = 0; i < nk; ++i) {
@@ -161,9 +174,15 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   // with the image-wide neighbours, is the same in every block whose rectangle holds it; only
   // its variable indices differ. (A KNN window whose block cuts its search and its neighbours
   // keeps its own coefficients.)
-  std::vector<int> cslot(nw), rep;
+  std::vector<int>& cslot = ws.cslot;
+  std::vector<int>& rep = ws.rep;
+  cslot.resize(nw);
+  rep.clear();
   {
-    std::vector<int> sp_slot(plane * frames.count, -1), kn_slot(plane * frames.count, -1);
+    std::vector<int>& sp_slot = ws.sp_slot;
+    std::vector<int>& kn_slot = ws.kn_slot;
+    sp_slot.assign(plane * frames.count, -1);
+    kn_slot.assign(plane * frames.count, -1);
     for (int w = 0; w < nw; ++w) {
       const WindowDesc& wd = plan.windows[w];
       const std::size_t key = wd.t * plane + std::size_t(wd.y) * W + wd.x;
@@ -185,7 +204,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     }
   }
   const std::size_t stride = std::size_t(window_record_size(params));
-  std::vector<double> coef(rep.size() * stride);
+  std::vector<double>& coef = ws.coef;
+  coef.resize(rep.size() * stride);
   auto cached_of = [&](const WindowDesc& wd) -> const KnnHits* {
     return wd.kind == kKnn ? &hits[slot[wd.t * plane + std::size_t(wd.y) * W + wd.x]] : nullptr;
   };
@@ -204,7 +224,8 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     build_window(wd, plan.blocks[wd.block], frames, params, &idx[std::size_t(w) * kWin], nullptr,
                  &prior[std::size_t(w) * 2], cached_of(wd));
   }
-  std::vector<char> dense(nw);
+  std::vector<char>& dense = ws.dense;
+  dense.resize(nw);
   for (int w = 0; w < nw; ++w) dense[w] = window_is_dense(plan.windows[w].kind, params);
   const auto t_windows = std::chrono::steady_clock::now();
   // The image system (the global solve) is one block: its CG runs row-parallel on the assembled
@@ -213,8 +234,10 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   const bool image = is_image_system(plan, W, H);
   x.assign(plan.num_vars, 0.0);
   const std::size_t cg_vars = image ? 0 : std::size_t(plan.num_vars);
-  std::vector<double> d(plan.num_vars), b(plan.num_vars), r(cg_vars), z(cg_vars), p(cg_vars), ap(cg_vars),
-      dinv(cg_vars);
+  // d, b: written for every variable of a block by variable_constraint; r .. dinv by block_cg.
+  for (std::vector<double>* v : {&ws.d, &ws.b}) v->resize(plan.num_vars);
+  for (std::vector<double>* v : {&ws.r, &ws.z, &ws.p, &ws.ap, &ws.dinv}) v->resize(cg_vars);
+  std::vector<double>&d = ws.d, &b = ws.b, &r = ws.r, &z = ws.z, &p = ws.p, &ap = ws.ap, &dinv = ws.dinv;
   const int nb = int(plan.blocks.size());
   int max_it = 0;
   double max_res = 0;
@@ -233,8 +256,13 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
     // The image system: the CG runs over the variables some window touches (ascending), every
     // other one is its trimap constraint alone, d x = b, solved here; as the CUDA backend does
     // (block_matting_cuda.cu, cg_block's kActive).
-    std::vector<int> act;
-    std::vector<char> on(image ? n : 0, 0);  // is_active of the CUDA backend
+    // (The image system is the only block: its lists live in the workspace.)
+    std::vector<int> act_local;
+    std::vector<char> on_local;
+    std::vector<int>& act = image ? ws.act : act_local;
+    std::vector<char>& on = image ? ws.on : on_local;  // is_active of the CUDA backend
+    act.clear();
+    on.assign(image ? n : 0, 0);
     if (image) {
       for (int w = blk.win_offset; w < blk.win_offset + blk.win_count; ++w)
         for (int i = 0; i < kWin; ++i)
@@ -263,9 +291,10 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
       const WindowRecords rw{idx.data(), coef.data(), cslot.data(), stride, dense.data(), blk.win_offset,
                              blk.win_offset + blk.win_count};
       const auto t0 = std::chrono::steady_clock::now();
-      const ActiveCsr a = assemble_active_csr(rw, act, plan.num_vars, d.data());
+      ActiveCsr& a = ws.csr;
+      assemble_active_csr(rw, act, plan.num_vars, d.data(), ws.image, a);
       const auto t1 = std::chrono::steady_clock::now();
-      st = solve_active_csr(a, act, b.data(), x.data(), params);
+      st = solve_active_csr(a, act, b.data(), x.data(), params, ws.image);
       using ms = std::chrono::duration<double, std::milli>;
       if (profile >= 1)
         std::fprintf(stderr,

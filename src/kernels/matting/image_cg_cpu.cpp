@@ -49,45 +49,45 @@ void gather_row(const WindowRecords& w, const std::vector<int>& pos, const std::
 
 }  // namespace
 
-ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars,
-                              const double* d) {
+void assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars, const double* d,
+                         ImageCgBuffers& buf, ActiveCsr& a) {
   const int na = int(act.size());
-  std::vector<int> pos(std::size_t(num_vars), -1);
+  std::vector<int>& pos = buf.pos;
+  pos.assign(std::size_t(num_vars), -1);
   for (int k = 0; k < na; ++k) pos[act[k]] = k;
   // Incidence of rows and windows, in window order.
-  std::vector<int> inc_ptr(std::size_t(na) + 1, 0);
+  std::vector<int>& inc_ptr = buf.inc_ptr;
+  inc_ptr.assign(std::size_t(na) + 1, 0);
   for (int win = w.w0; win < w.w1; ++win)
     for (int i = 0; i < kWin; ++i) {
       const int v = w.idx[std::size_t(win) * kWin + i];
       if (v >= 0) ++inc_ptr[pos[v] + 1];
     }
   for (int k = 0; k < na; ++k) inc_ptr[k + 1] += inc_ptr[k];
-  std::vector<int> inc(static_cast<std::size_t>(inc_ptr[na]));
-  {
-    std::vector<int> fill(inc_ptr.begin(), inc_ptr.end() - 1);
-    for (int win = w.w0; win < w.w1; ++win)
-      for (int i = 0; i < kWin; ++i) {
-        const int v = w.idx[std::size_t(win) * kWin + i];
-        if (v >= 0) inc[fill[pos[v]]++] = win * kWin + i;
-      }
-  }
+  std::vector<int>& inc = buf.inc;
+  inc.resize(static_cast<std::size_t>(inc_ptr[na]));
+  buf.fill.assign(inc_ptr.begin(), inc_ptr.end() - 1);
+  for (int win = w.w0; win < w.w1; ++win)
+    for (int i = 0; i < kWin; ++i) {
+      const int v = w.idx[std::size_t(win) * kWin + i];
+      if (v >= 0) inc[buf.fill[pos[v]]++] = win * kWin + i;
+    }
   // One pass: each thread gathers a contiguous range of rows into its own buffer; the buffers
   // are then laid out in row order.
-  ActiveCsr a;
   a.row_ptr.assign(std::size_t(na) + 1, 0);
   a.diag.assign(std::size_t(na), 0.0);
-  std::vector<std::vector<std::pair<int, double>>> buf;
 #pragma omp parallel
   {
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
 #pragma omp single
-    buf.resize(std::size_t(nt));
+    if (buf.threads.size() < std::size_t(nt)) buf.threads.resize(std::size_t(nt));
     const int k0 = int(std::int64_t(na) * t / nt), k1 = int(std::int64_t(na) * (t + 1) / nt);
-    std::vector<int> where(std::size_t(na), -1);
-    std::vector<std::pair<int, double>> row;
-    row.reserve(256);
-    auto& out = buf[t];
-    out.reserve(std::size_t(inc_ptr[k1] - inc_ptr[k0]) * 3);  // ~9 entries per incidence, ~1/4 distinct
+    ImageCgBuffers::PerThread& own = buf.threads[t];
+    std::vector<int>& where = own.where;
+    where.assign(std::size_t(na), -1);
+    std::vector<std::pair<int, double>>& row = own.row;
+    auto& out = own.out;
+    out.clear();
     for (int k = k0; k < k1; ++k) {
       gather_row(w, pos, inc_ptr, inc, k, where, row);
       for (auto& e : row) {
@@ -101,13 +101,12 @@ ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& ac
     }
 #pragma omp barrier
 #pragma omp single
-    for (int k = 0; k < na; ++k) a.row_ptr[k + 1] += a.row_ptr[k];
-    // (implicit barrier)
-#pragma omp single
     {
+      for (int k = 0; k < na; ++k) a.row_ptr[k + 1] += a.row_ptr[k];
       a.col.resize(std::size_t(a.row_ptr[na]));
       a.val.resize(a.col.size());
     }
+    // (implicit barrier)
     std::size_t e = std::size_t(a.row_ptr[k0]);
     for (const auto& [c, v] : out) {
       a.col[e] = c;
@@ -115,6 +114,13 @@ ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& ac
       ++e;
     }
   }
+}
+
+ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars,
+                              const double* d) {
+  ImageCgBuffers buf;
+  ActiveCsr a;
+  assemble_active_csr(w, act, num_vars, d, buf, a);
   return a;
 }
 
@@ -123,12 +129,16 @@ ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& ac
 constexpr int kChunk = 1024;
 
 CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const double* b_global,
-                         double* x_global, const SolveParams& p) {
+                         double* x_global, const SolveParams& p, ImageCgBuffers& buf) {
   const int na = int(act.size());
   const int nc = (na + kChunk - 1) / kChunk;
-  std::vector<double> x(na), b(na), r(na), z(na), q(na), ap(na), dinv(na);
+  // (Each is written before it is read: x, b, dinv in the first loop, r, z, q in the second,
+  // ap and the chunk sums in the iteration that reads them.)
+  for (std::vector<double>* v : {&buf.x, &buf.b, &buf.r, &buf.z, &buf.q, &buf.ap, &buf.dinv}) v->resize(na);
+  std::vector<double>&x = buf.x, &b = buf.b, &r = buf.r, &z = buf.z, &q = buf.q, &ap = buf.ap, &dinv = buf.dinv;
   // Per-chunk partial sums of the dot products, added in chunk order by one thread.
-  std::vector<double> s0(nc), s1(nc), s2(nc);
+  for (std::vector<double>* v : {&buf.s0, &buf.s1, &buf.s2}) v->resize(nc);
+  std::vector<double>&s0 = buf.s0, &s1 = buf.s1, &s2 = buf.s2;
   auto total = [](const std::vector<double>& s) {
     double t = 0;
     for (double v : s) t += v;
@@ -205,6 +215,12 @@ CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const 
     for (int k = 0; k < na; ++k) x_global[act[k]] = x[k];
   }
   return st;
+}
+
+CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const double* b, double* x,
+                         const SolveParams& p) {
+  ImageCgBuffers buf;
+  return solve_active_csr(a, act, b, x, p, buf);
 }
 
 }  // namespace t3d::cpu

@@ -7,6 +7,7 @@
 // variable), where a row of the assembled matrix holds ~25-40 entries. Results are independent of
 // the thread count: each row sums in a fixed order, dot products over fixed chunks.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "kernels/matting/block_cg_impl.h"
@@ -31,13 +32,33 @@ struct ActiveCsr {
   std::vector<double> val, diag;  // diag: each row's diagonal entry (Jacobi)
 };
 
+// The scratch vectors of the assembly and the CG, kept between frames by the solver
+// (SolveWorkspace): a 640x480 frame's system needs ~100 MB of them, and fresh allocations of that
+// size are fresh pages, whose first-touch faults cost ~10 % of the frame on our 2-core machine.
+// Only capacity carries over; every buffer is rewritten before it is read.
+struct ImageCgBuffers {
+  std::vector<int> pos, inc_ptr, inc, fill;
+  struct PerThread {
+    std::vector<int> where;                     // column -> slot of the row being gathered
+    std::vector<std::pair<int, double>> row, out;
+  };
+  std::vector<PerThread> threads;
+  std::vector<double> x, b, r, z, q, ap, dinv, s0, s1, s2;
+};
+
 // act: the variables some window touches (global indices, ascending, all < num_vars); d: the
-// constraint weights (incl. the prior), added to the diagonal.
+// constraint weights (incl. the prior), added to the diagonal. The result goes to `a` (its
+// storage reused).
+void assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars, const double* d,
+                         ImageCgBuffers& buf, ActiveCsr& a);
 ActiveCsr assemble_active_csr(const WindowRecords& w, const std::vector<int>& act, int num_vars,
-                              const double* d);
+                              const double* d);  // with fresh buffers
 
 // Jacobi-PCG of A x = b over act (x: warm start in, solution out; global indices), with the
 // stopping rule of CgState.
+kernels::matting::CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const double* b,
+                                           double* x, const kernels::matting::SolveParams& p,
+                                           ImageCgBuffers& buf);
 kernels::matting::CgState solve_active_csr(const ActiveCsr& a, const std::vector<int>& act, const double* b,
                                            double* x, const kernels::matting::SolveParams& p);
 
