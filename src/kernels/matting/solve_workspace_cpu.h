@@ -1,7 +1,7 @@
 #pragma once
 // The CPU block solver's per-frame vectors, kept between frames by BlockMattingSolver (as the
 // CUDA backend keeps its device buffers): windows, records, constraints, the block CG's vectors
-// and the image system's matrix. A 640x480 temporal frame fills ~250 MB of them; allocated
+// and the image system's matrix. A 640x480 actor-1 frame fills ~160 MB of them; allocated
 // afresh each frame, every page of that is faulted in again (measured on actor-1 frames: ~24k
 // faults per frame). Only capacity carries over: solve_blocks rewrites every element it reads.
 #include <vector>
