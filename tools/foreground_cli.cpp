@@ -39,6 +39,9 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                  "camouflage test: window radius, px (7: 15x15)");
   app.add_option("--camouflage-interior", fo.trimap.camouflage_interior,
                  "camouflage test: measured depth-mask pixels at least this many px inside the mask");
+  app.add_flag("--noise-depth,!--no-noise-depth", fo.trimap.noise_depth,
+               "adaptive fusion near a depth edge: colour-foreground pixels whose depth was filled as "
+               "noise take the depth mask (--no-noise-depth: the colour mask)");
   app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
@@ -85,6 +88,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"camouflage_contrast", fo.trimap.camouflage_contrast},
           {"camouflage_radius", fo.trimap.camouflage_radius},
           {"camouflage_interior", fo.trimap.camouflage_interior},
+          {"noise_depth", fo.trimap.noise_depth},
           {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},

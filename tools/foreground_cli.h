@@ -11,7 +11,7 @@ namespace t3d::tools {
 
 // Adds --edge-search-px, --[no-]vertical-vote, --split-margin-px, --background-shadow-min-px,
 // --temporal-range-steps,
-// --boundary-kernel, --depth-interior-radius, --[no-]color-rescue, --camouflage-contrast,
+// --boundary-kernel, --depth-interior-radius, --[no-]color-rescue, --[no-]noise-depth, --camouflage-contrast,
 // --camouflage-radius, --camouflage-interior, --depth-ahead-steps,
 // --erode-iterations, --dilate-iterations, --[no-]color-shadow, --color-shadow-beta-lo,
 // --[no-]color-shadow-gate.

@@ -100,9 +100,11 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   const bool interior = adaptive && opt_.depth_interior_radius > 0;
   const bool rescue = adaptive && opt_.color_rescue && evidence.ahead != nullptr;
   const bool camo = adaptive && opt_.camouflage_contrast > 0 && evidence.color_deviation != nullptr;
+  const bool noise = adaptive && opt_.noise_depth && evidence.nmd_class != nullptr;
+  if (noise) seed_.resize(w, h, d);
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
                  opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0,
-                 camo ? opt_.camouflage_contrast : 0, opt_.camouflage_radius};
+                 camo ? opt_.camouflage_contrast : 0, opt_.camouflage_radius, noise ? 1 : 0};
   if (adaptive)
     mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
@@ -118,12 +120,16 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
     if (camo) morph(*measured, camo_interior_, opt_.camouflage_interior, false, 1);
   }
   fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(),
+             noise ? evidence.nmd_class->cview() : ImageView<const std::uint8_t>{},
              interior ? interior_.cview() : ImageView<const std::uint8_t>{},
              rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{},
              camo ? evidence.color_deviation->cview() : ImageView<const std::uint8_t>{},
-             camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{}, mask.view(), p, d);
+             camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{}, mask.view(),
+             noise ? seed_.view() : ImageView<std::uint8_t>{}, p, d);
   morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
-  morph(mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
+  // The known background is dilated from the mask without the noise-depth rule (FuseMasks'
+  // seed): the rim pixels the rule takes stay unknown, as the thesis' band would have them.
+  morph(noise ? seed_ : mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
   if (opt_.detail_margin > 0 && evidence.color_deviation) {
     coarse_.resize(w, h, d);
     trimap_from_morph(eroded_.view(), dilated_.view(), coarse_.view(), d);

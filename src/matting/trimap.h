@@ -40,6 +40,11 @@ struct TrimapOptions {
   int camouflage_contrast = 45;      // [0, 255] levels
   int camouflage_radius = 7;         // [1, 16] px: 15x15
   int camouflage_interior = 4;       // [1, 16] px
+  // Near it, a colour-foreground pixel whose depth stage 2 filled as noise (the rim's grazing and
+  // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice; the
+  // trimap's dilation still starts from the mask without the rule, so those pixels stay unknown.
+  // Needs the NMD classes (TrimapEvidence).
+  bool noise_depth = true;            // false: the colour mask decides there (fg10)
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background
@@ -66,7 +71,7 @@ struct TrimapEvidence {
   // ahead (the rescue adds nothing).
   const Image<std::uint8_t>* ahead = nullptr;
   // The preprocessing's NMD classes; the depth interior keeps measured pixels only. Absent:
-  // every depth-mask pixel counts as measured.
+  // every depth-mask pixel counts as measured, and noise_depth is off.
   const Image<std::uint8_t>* nmd_class = nullptr;
   // BackgroundModel's colour deviation for the detail band; absent: no detail band.
   const Image<std::uint8_t>* color_deviation = nullptr;
@@ -88,7 +93,8 @@ class TrimapGenerator {
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
   TrimapOptions opt_;
-  Image<std::uint8_t> boundary_, measured_, interior_, camo_interior_, eroded_, dilated_, scratch_, coarse_, gaps_;
+  Image<std::uint8_t> boundary_, measured_, interior_, camo_interior_, seed_, eroded_, dilated_, scratch_,
+      coarse_, gaps_;
 };
 
 }  // namespace t3d::matting

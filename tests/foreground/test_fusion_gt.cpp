@@ -53,6 +53,7 @@ matting::TrimapOptions thesis_rule() {
   o.boundary_kernel = BoundaryKernel::Symmetric;
   o.depth_interior_radius = 0;
   o.color_rescue = false;
+  o.noise_depth = false;
   return o;
 }
 matting::TrimapOptions with_interior() {
@@ -99,4 +100,21 @@ TEST(FusionGroundTruth, ThinBoundaryDropsDepthSpeckleAtBackgroundEdges) {
   EXPECT_GT(ours.f(), v[0].f() + 0.002);
   EXPECT_LT(ours.fp, 0.8 * v[0].fp);
   EXPECT_LE(ours.fn, 1.05 * v[0].fn);  // the speckle was no foreground: recall is not paid for it
+}
+
+TEST(FusionGroundTruth, NoiseDepthDropsTheBlendedRimOfNoiseFilledPixels) {
+  // Near the silhouette the colour mask takes blended rim pixels (alpha < 0.5) for foreground;
+  // where stage 2 filled their depth as noise, the depth mask (the joint-bilateral fill's
+  // colour-matched choice) is right more often (src/matting/README.md, "Noise depth").
+  matting::TrimapOptions off, on;
+  off.noise_depth = false;
+  on.noise_depth = true;
+  for (const char* scene : {"actor-1", "actor-5"}) {
+    Counts ours;
+    const auto v = fusion_f(scene, 95, 110, ours, {off, on});
+    std::cout << scene << " F: noise depth off " << v[0].f() << " (fp " << v[0].fp << ", fn " << v[0].fn
+              << "), on " << v[1].f() << " (fp " << v[1].fp << ", fn " << v[1].fn << ")\n";
+    EXPECT_GT(v[1].f(), v[0].f() + 0.0005) << scene;
+    EXPECT_LT(v[1].fp, v[0].fp) << scene;
+  }
 }

@@ -298,6 +298,58 @@ TEST_P(TrimapTest, InteriorAndRescueExtendTheAdaptiveRule) {
   EXPECT_EQ(mask.to(Device::CPU)(50, 4), 0);
 }
 
+TEST_P(TrimapTest, NoiseDepthGivesTheNoiseFilledRimToTheDepthMask) {
+  // Depth: a rectangle; colour: the rectangle grown by 2 px (a blended rim that deviates from the
+  // background). Rows 14-21 of the colour-only rim right of it (x 41-42) are noise-filled depth
+  // (the person's grazing pixels, filled with the wall's depth), as is one pixel inside the depth
+  // mask and a colour-only blob far from the edge. Reference: FuseMasks' rule by brute force.
+  const int W = 60, H = 44;
+  const auto d = rect(W, H, 12, 10, 40, 34);
+  const auto c = rect(W, H, 10, 8, 42, 36);
+  Image<std::uint8_t> nmd(W, H, std::uint8_t(kClassValid));
+  for (int y = 14; y < 22; ++y)
+    for (int x = 41; x < 43; ++x) nmd(x, y) = kClassNoise;
+  nmd(39, 20) = kClassNoise;  // inside the depth mask: stays foreground
+  auto c2 = rect(W, H, 10, 8, 42, 36);
+  for (int y = 2; y < 5; ++y)
+    for (int x = 50; x < 54; ++x) c2(x, y) = 255, nmd(x, y) = kClassNoise;  // far: depth anyway
+  for (const bool on : {false, true}) {
+    TrimapOptions o;
+    o.noise_depth = on;
+    o.camouflage_contrast = 0;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    const auto dn = on_device(nmd);
+    gen.process(on_device(c2), on_device(d), mask, trimap, {nullptr, &dn});
+    const auto hm = mask.to(Device::CPU);
+    int rim = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool cc = c2(x, y) != 0, dd = d(x, y) != 0;
+        const bool noise = nmd(x, y) == kClassNoise;
+        auto measured = [&](int xx, int yy) { return d(xx, yy) != 0 && nmd(xx, yy) == kClassValid; };
+        const bool interior = x > 0 && y > 0 && x + 1 < W && y + 1 < H && measured(x, y) &&
+                              measured(x - 1, y) && measured(x + 1, y) && measured(x, y - 1) &&
+                              measured(x, y + 1);
+        const bool want = near_rect_outline(d, 12, 10, 40, 34, x, y)
+                              ? (cc && !(on && noise && !dd)) || interior
+                              : dd;
+        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " noise_depth " << on;
+        if (x >= 41 && x < 43 && y >= 14 && y < 22) rim += hm(x, y) != 0;
+      }
+    EXPECT_EQ(rim, on ? 0 : 16);          // the noise-filled rim: depth's background with the rule
+    EXPECT_NE(hm(39, 20), 0);             // noise-filled but in the depth mask: foreground
+    EXPECT_NE(hm(41, 24), 0);             // measured rim pixel: the colour mask decides
+    EXPECT_EQ(hm(51, 3), 0);              // far from the edge: the depth mask, either way
+    // The band still reaches 2 diamond dilations (4 px) beyond the rim: the dilation starts from
+    // the mask without the rule.
+    const auto ht = trimap.to(Device::CPU);
+    for (int y = 14; y < 22; ++y)
+      for (int x = 41; x <= 46; ++x) ASSERT_EQ(ht(x, y), 128) << x << "," << y << " noise_depth " << on;
+    EXPECT_EQ(ht(47, 18), 0);
+  }
+}
+
 TEST_P(TrimapTest, CamouflageTakesTheDepthRimWhereColourCannotDecide) {
   // Depth: a rectangle; colour: the same rectangle 2 px narrower on each side (the colour mask
   // misses the person's rim). The person's colour deviates from the background model by 10
@@ -579,17 +631,19 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     Fusion f;
     BoundaryKernel kernel;
     int interior, camouflage;  // camouflage contrast: the deviation's window means straddle 12
+    bool noise_depth;
   };
-  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1, 45},
-                        {Fusion::Union, BoundaryKernel::Symmetric, 1, 45},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1, 45},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2, 12},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0, 0},
-                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1, 12},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 1, 12},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 0, 45}};
-  for (const auto& [f, kernel, interior, camouflage] : modes) {
+  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1, 45, true},
+                        {Fusion::Union, BoundaryKernel::Symmetric, 1, 45, true},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1, 45, true},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2, 12, false},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0, 0, true},
+                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1, 12, false},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 1, 12, true},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 0, 45, false}};
+  for (const auto& [f, kernel, interior, camouflage, noise_depth] : modes) {
     TrimapOptions o;
+    o.noise_depth = noise_depth;
     o.fusion = f;
     o.boundary_kernel = kernel;
     o.depth_interior_radius = interior;

@@ -123,20 +123,25 @@ void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> b
 }
 
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
-                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
+                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> nmd_class,
+                ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<const std::uint8_t> deviation,
                 ImageView<const std::uint8_t> camo_interior, ImageView<std::uint8_t> out,
-                const FusionParams& p, Device device) {
+                ImageView<std::uint8_t> seed, const FusionParams& p, Device device) {
   same_size(color, out, "fuse_masks");
   same_size(depth, out, "fuse_masks");
   same_size(boundary, out, "fuse_masks");
   if (p.mode == Fusion::Adaptive && p.depth_interior) same_size(depth_interior, out, "fuse_masks (depth interior)");
+  if (p.mode == Fusion::Adaptive && p.noise_depth) {
+    same_size(nmd_class, out, "fuse_masks (nmd class)");
+    same_size(seed, out, "fuse_masks (seed)");
+  }
   if (p.mode == Fusion::Adaptive && p.color_rescue) same_size(ahead, out, "fuse_masks (depth ahead)");
   if (p.mode == Fusion::Adaptive && p.camo_contrast > 0) {
     same_size(deviation, out, "fuse_masks (colour deviation)");
     same_size(camo_interior, out, "fuse_masks (camouflage interior)");
   }
-  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, depth_interior, ahead, deviation, camo_interior, out, p);
+  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, nmd_class, depth_interior, ahead, deviation, camo_interior, out, seed, p);
 }
 
 void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,

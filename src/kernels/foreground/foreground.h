@@ -53,13 +53,15 @@ void nmd_noise_bilateral(const ImageView<const std::uint16_t> depth[3],
 // Stage 3 / 4.4.2-4.4.3.
 void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> boundary, int dot,
                    BoundaryKernel kernel, Device device);
-// depth_interior is read with p.depth_interior, ahead with p.color_rescue, deviation and
-// camo_interior with p.camo_contrast > 0 (else may be empty).
+// nmd_class is read and seed (the mask without the noise-depth rule) written with p.noise_depth,
+// depth_interior with p.depth_interior, ahead with p.color_rescue, deviation and camo_interior
+// with p.camo_contrast > 0 (else may be empty).
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
-                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> depth_interior,
+                ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> nmd_class,
+                ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<const std::uint8_t> deviation,
                 ImageView<const std::uint8_t> camo_interior, ImageView<std::uint8_t> out,
-                const FusionParams& p, Device device);
+                ImageView<std::uint8_t> seed, const FusionParams& p, Device device);
 // out = 255 where mask is foreground and nmd_class is kClassValid (measured depth), else 0.
 void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
                    ImageView<std::uint8_t> out, Device device);
@@ -100,7 +102,8 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
   void fuse_masks(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
-                  ImageView<const std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&); \
+                  ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
+                  ImageView<std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&);      \
   void measured_mask(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,             \
                      ImageView<std::uint8_t>);                                                 \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \

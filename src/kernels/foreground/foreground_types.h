@@ -139,6 +139,7 @@ struct FusionParams {
   // camo_radius (Chebyshev) is below camo_contrast levels (0 = off).
   int camo_contrast;
   int camo_radius;      // window (2r+1)^2 of the camouflage test (7 -> 15x15)
+  int noise_depth;      // 1: near a depth boundary, colour pixels with noise-filled depth take depth
 };
 
 }  // namespace t3d

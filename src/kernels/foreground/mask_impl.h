@@ -87,12 +87,21 @@ struct MaskBoundary {
 //    and the depth mask's edge is the better guess; where the person's colour stands out, the
 //    colour mask keeps deciding (it places the edge to the pixel, the depth edge only to 1-2 px).
 //    Integer sums: byte-exact on both backends.
+//  - noise_depth: near a boundary, a colour-foreground pixel whose depth is a noise fill (stage 2's
+//    NMD class noise: the silhouette's grazing-angle rim and dropouts) takes the depth mask, i.e.
+//    the joint-bilateral fill's choice between the person's and the background's depth, which
+//    weighs the valid neighbours by colour similarity. The colour mask is biased outwards there:
+//    a blended rim pixel deviates from the background well below alpha 0.5. `seed` gets the mask
+//    without this rule (the trimap dilates it, so the pixels the rule takes stay in the unknown
+//    band: the rule decides the binary mask, not the band's reach).
 struct FuseMasks {
   ImageView<const std::uint8_t> color, depth, boundary;
+  ImageView<const std::uint8_t> nmd_class;       // read with p.noise_depth
   ImageView<const std::uint8_t> depth_interior;  // read with p.depth_interior
   ImageView<const std::uint8_t> ahead;           // read with p.color_rescue
   ImageView<const std::uint8_t> deviation, camo_interior;  // read with p.camo_contrast > 0
   ImageView<std::uint8_t> out;
+  ImageView<std::uint8_t> seed;                  // written with p.noise_depth
   FusionParams p;
 
   // Mean deviation of the camouflage-interior pixels of the window below p.camo_contrast.
@@ -132,11 +141,16 @@ struct FuseMasks {
           }
         }
       }
-      if (near)
-        v = c || (p.depth_interior && depth_interior(x, y) != 0) ||
-            (p.camo_contrast > 0 && d && camouflaged(x, y));
-      else
-        v = d || (p.color_rescue && c && ahead(x, y) != 0);
+      bool v_seed;
+      if (near) {
+        const bool other = (p.depth_interior && depth_interior(x, y) != 0) ||
+                           (p.camo_contrast > 0 && d && camouflaged(x, y));
+        v = (c && !(p.noise_depth && !d && nmd_class(x, y) == kClassNoise)) || other;
+        v_seed = c || other;
+      } else {
+        v = v_seed = d || (p.color_rescue && c && ahead(x, y) != 0);
+      }
+      if (p.noise_depth) seed(x, y) = v_seed ? 255 : 0;
     }
     out(x, y) = v ? 255 : 0;
   }
