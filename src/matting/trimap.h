@@ -43,8 +43,9 @@ struct TrimapOptions {
   // Near it, a colour-foreground pixel whose depth stage 2 filled as noise (the rim's grazing and
   // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice; the
   // trimap's dilation still starts from the mask without the rule, so those pixels stay unknown.
-  // Needs the NMD classes (TrimapEvidence).
-  bool noise_depth = true;            // false: the colour mask decides there (fg10)
+  // Needs the NMD classes (TrimapEvidence). Off: it raises the masks' F (+0.0012) but lowers the
+  // mattes' (README.md, "Noise depth").
+  bool noise_depth = false;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background
