@@ -153,7 +153,7 @@ TEST_P(TrimapTest, ThinKernelAddsRunsOfOneOrTwoPixelsToTheSymmetricOnes) {
         ref = ref || (m(x, y) != 0 && background >= 2);
       }
       ASSERT_EQ(ht(x, y) != 0, ref) << x << "," << y;
-      if (hs(x, y)) ASSERT_TRUE(ht(x, y)) << x << "," << y;
+      if (hs(x, y)) { ASSERT_TRUE(ht(x, y)) << x << "," << y; }
       only_thin += ht(x, y) && !hs(x, y);
     }
   EXPECT_GT(only_thin, 20);
@@ -188,9 +188,9 @@ TEST_P(TrimapTest, ThinKernelLetsTheColourMaskRejectDepthSpeckle) {
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         if (x > 34) speckle += hm(x, y) != 0;
-        else if (kernel == BoundaryKernel::Thin) ASSERT_EQ(hm(x, y), c(x, y)) << x << "," << y;
+        else if (kernel == BoundaryKernel::Thin) { ASSERT_EQ(hm(x, y), c(x, y)) << x << "," << y; }
       }
-    if (kernel == BoundaryKernel::Thin) EXPECT_EQ(speckle, 0);
+    if (kernel == BoundaryKernel::Thin) { EXPECT_EQ(speckle, 0); }
     else {  // only the lines' ends are symmetric boundaries ([F,F,F,B,B]); the rest is kept
       EXPECT_TRUE(hm(45, 6) && hm(52, 20) && hm(40, 44));
       EXPECT_GT(speckle, (3 + 20 + 44) / 2);
@@ -550,9 +550,9 @@ TEST_P(TrimapTest, DetailBandOpensGapLinesInsideTheForeground) {
         for (int xx = 38; xx <= 46; ++xx) d = std::min(d, std::abs(xx - x) + std::abs(yy - y));
       // The gap's known pixels open; nothing beyond 2 px of it changes; in between, the pixels
       // within 2 px of a detected gap pixel (exact rule: the random-input test's reference).
-      if (off(x, y) == 255 && d == 0) ASSERT_EQ(on(x, y), 128) << x << "," << y;
-      if (d > 2) ASSERT_EQ(on(x, y), off(x, y)) << x << "," << y;
-      if (on(x, y) != off(x, y)) ASSERT_EQ(on(x, y), 128) << x << "," << y;
+      if (off(x, y) == 255 && d == 0) { ASSERT_EQ(on(x, y), 128) << x << "," << y; }
+      if (d > 2) { ASSERT_EQ(on(x, y), off(x, y)) << x << "," << y; }
+      if (on(x, y) != off(x, y)) { ASSERT_EQ(on(x, y), 128) << x << "," << y; }
       opened += on(x, y) != off(x, y);
     }
   EXPECT_GE(opened, 17 * 11);  // rows 40-56 (the band takes the last 4), each 9 + 1 + 1 px wide
@@ -604,8 +604,8 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
     EXPECT_GT(added, 0) << "contrast " << contrast;  // the case is not vacuous
     int opened = 0;
     for (std::size_t i = 0; i < ht.size(); ++i) opened += h0.data()[i] == 255 && ht.data()[i] == 128;
-    if (gap_contrast == 10 || gap_contrast == 15) EXPECT_GT(opened, 0) << "gap contrast " << gap_contrast;
-    if (gap_contrast == 0 || gap_contrast == 40) EXPECT_EQ(opened, 0) << "gap contrast " << gap_contrast;
+    if (gap_contrast == 10 || gap_contrast == 15) { EXPECT_GT(opened, 0) << "gap contrast " << gap_contrast; }
+    if (gap_contrast == 0 || gap_contrast == 40) { EXPECT_EQ(opened, 0) << "gap contrast " << gap_contrast; }
   }
 }
 
