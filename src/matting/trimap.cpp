@@ -126,10 +126,14 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
              camo ? evidence.color_deviation->cview() : ImageView<const std::uint8_t>{},
              camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{}, mask.view(),
              noise ? seed_.view() : ImageView<std::uint8_t>{}, p, d);
-  morph(mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
-  // The known background is dilated from the mask without the noise-depth rule (FuseMasks'
-  // seed): the rim pixels the rule takes stay unknown, as the thesis' band would have them.
-  morph(noise ? seed_ : mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
+  // With the noise-depth rule the trimap is built from the mask without it (FuseMasks' seed):
+  // the rule decides the binary mask, and 99.6 % of the pixels it changes lie in the seed's
+  // unknown band anyway (actor-1..7, src/matting/README.md "Noise depth"). Dilating the ruled
+  // mask narrowed the band (coverage 0.990 -> 0.982); eroding it moved the known foreground at
+  // gaps between the arms and the torso and cost the mattes (temporal MSE 1.01 -> 1.03).
+  const Image<std::uint8_t>& band_mask = noise ? seed_ : mask;
+  morph(band_mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
+  morph(band_mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);
   if (opt_.detail_margin > 0 && evidence.color_deviation) {
     coarse_.resize(w, h, d);
     trimap_from_morph(eroded_.view(), dilated_.view(), coarse_.view(), d);

@@ -41,11 +41,11 @@ struct TrimapOptions {
   int camouflage_radius = 7;         // [1, 16] px: 15x15
   int camouflage_interior = 4;       // [1, 16] px
   // Near it, a colour-foreground pixel whose depth stage 2 filled as noise (the rim's grazing and
-  // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice; the
-  // trimap's dilation still starts from the mask without the rule, so those pixels stay unknown.
-  // Needs the NMD classes (TrimapEvidence). Off: it raises the masks' F (+0.0012) but lowers the
-  // mattes' (README.md, "Noise depth").
-  bool noise_depth = false;
+  // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice. The
+  // rule decides the binary mask only: the trimap is built from the mask without it (those pixels
+  // lie in its unknown band anyway). Needs the NMD classes (TrimapEvidence). Measured in
+  // README.md, "Noise depth": the masks' F +0.0012, the trimaps and mattes unchanged.
+  bool noise_depth = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background

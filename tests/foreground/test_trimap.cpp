@@ -313,6 +313,7 @@ TEST_P(TrimapTest, NoiseDepthGivesTheNoiseFilledRimToTheDepthMask) {
   auto c2 = rect(W, H, 10, 8, 42, 36);
   for (int y = 2; y < 5; ++y)
     for (int x = 50; x < 54; ++x) c2(x, y) = 255, nmd(x, y) = kClassNoise;  // far: depth anyway
+  Image<std::uint8_t> trimap_off;
   for (const bool on : {false, true}) {
     TrimapOptions o;
     o.noise_depth = on;
@@ -341,12 +342,18 @@ TEST_P(TrimapTest, NoiseDepthGivesTheNoiseFilledRimToTheDepthMask) {
     EXPECT_NE(hm(39, 20), 0);             // noise-filled but in the depth mask: foreground
     EXPECT_NE(hm(41, 24), 0);             // measured rim pixel: the colour mask decides
     EXPECT_EQ(hm(51, 3), 0);              // far from the edge: the depth mask, either way
-    // The band still reaches 2 diamond dilations (4 px) beyond the rim: the dilation starts from
-    // the mask without the rule.
+    // The band still reaches 2 diamond dilations (4 px) beyond the rim, and the whole trimap is
+    // the one without the rule: it is built from the mask without it.
     const auto ht = trimap.to(Device::CPU);
     for (int y = 14; y < 22; ++y)
       for (int x = 41; x <= 46; ++x) ASSERT_EQ(ht(x, y), 128) << x << "," << y << " noise_depth " << on;
     EXPECT_EQ(ht(47, 18), 0);
+    if (!on) {
+      trimap_off = trimap.to(Device::CPU);
+    } else {
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) ASSERT_EQ(ht(x, y), trimap_off(x, y)) << x << "," << y;
+    }
   }
 }
 
