@@ -41,7 +41,8 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                  "camouflage test: measured depth-mask pixels at least this many px inside the mask");
   app.add_flag("--noise-depth,!--no-noise-depth", fo.trimap.noise_depth,
                "adaptive fusion near a depth edge: colour-foreground pixels whose depth was filled as "
-               "noise take the depth mask (--no-noise-depth: the colour mask)");
+               "noise take the depth mask in the binary mask; the trimap is built without the rule "
+               "(default on; --no-noise-depth: the colour mask)");
   app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");

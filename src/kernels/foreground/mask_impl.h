@@ -92,8 +92,8 @@ struct MaskBoundary {
 //    the joint-bilateral fill's choice between the person's and the background's depth, which
 //    weighs the valid neighbours by colour similarity. The colour mask is biased outwards there:
 //    a blended rim pixel deviates from the background well below alpha 0.5. `seed` gets the mask
-//    without this rule (the trimap dilates it, so the pixels the rule takes stay in the unknown
-//    band: the rule decides the binary mask, not the band's reach).
+//    without this rule, and the trimap is built from it: the rule decides the binary mask, not
+//    the trimap (the pixels it takes lie in the seed's unknown band almost always).
 struct FuseMasks {
   ImageView<const std::uint8_t> color, depth, boundary;
   ImageView<const std::uint8_t> nmd_class;       // read with p.noise_depth
