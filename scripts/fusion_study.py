@@ -27,6 +27,19 @@ def alpha(p):
     return a / (65535. if a.max() > 255 else 255.)
 
 
+def load_frame(seq, out, f):
+    """Ground truth > 0.5, colour, depth and fused masks, NMD classes, and "near a depth edge"."""
+    g = alpha(f'{seq}/gt/alpha/{f:06d}.png') > 0.5
+    c = rd(f'{out}/mask_color/{f:06d}.png') > 127
+    d = rd(f'{out}/mask_depth/{f:06d}.png') > 127
+    m = rd(f'{out}/mask/{f:06d}.png') > 127
+    cls = rd(f'{out}/nmd_class/{f:06d}.png')
+    du = d.astype(np.uint8)
+    edge = cv2.dilate(du, np.ones((3, 3), np.uint8)) != cv2.erode(du, np.ones((3, 3), np.uint8))
+    near = cv2.dilate(edge.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0
+    return g, c, d, m, cls, near
+
+
 def f_measure(c):
     return 2 * c[0] / (2 * c[0] + c[1] + c[2])
 
@@ -44,16 +57,9 @@ for i in range(1, 8):
     mm = (bg * bg).sum(2)
     cnt = {n: np.zeros(3) for n in names}
     for f in range(60, 500, 10):
-        g = alpha(f'{seq}/gt/alpha/{f:06d}.png') > 0.5
-        c = rd(f'{out}/mask_color/{f:06d}.png') > 127
-        d = rd(f'{out}/mask_depth/{f:06d}.png') > 127
-        m = rd(f'{out}/mask/{f:06d}.png') > 127
+        g, c, d, m, cls, near = load_frame(seq, out, f)
         t = rd(f'{out}/trimap/{f:06d}.png')
-        cls = rd(f'{out}/nmd_class/{f:06d}.png')
         I = rd(f'{seq}/color/{f:06d}.png').astype(np.float64)
-        du = d.astype(np.uint8)
-        edge = cv2.dilate(du, np.ones((3, 3), np.uint8)) != cv2.erode(du, np.ones((3, 3), np.uint8))
-        near = cv2.dilate(edge.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0
         taken = m & near & c & ~d & (cls == 2)          # what the noise-depth rule removes
         rule_by_label += [np.sum(taken & (t == 0)), np.sum(taken & (t == 128)), np.sum(taken & (t == 255))]
         r = m & ~taken
@@ -81,14 +87,7 @@ for i in range(1, 8):
     with np.errstate(all='ignore'):
         bg_disp = np.nanmedian(np.where(depth0 > 0, 43.5 * 8000 / np.maximum(depth0, 1), np.nan), 0)
     for f in range(60, 500, 10):
-        g = alpha(f'{seq}/gt/alpha/{f:06d}.png') > 0.5
-        c = rd(f'{out}/mask_color/{f:06d}.png') > 127
-        d = rd(f'{out}/mask_depth/{f:06d}.png') > 127
-        m = rd(f'{out}/mask/{f:06d}.png') > 127
-        cls = rd(f'{out}/nmd_class/{f:06d}.png')
-        du = d.astype(np.uint8)
-        edge = cv2.dilate(du, np.ones((3, 3), np.uint8)) != cv2.erode(du, np.ones((3, 3), np.uint8))
-        near = cv2.dilate(edge.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0
+        g, c, d, m, cls, near = load_frame(seq, out, f)
         raw = rd(f'{seq}/depth/{f:06d}.png').astype(np.float64)
         ahead = np.where(raw > 0, 43.5 * 8000 / np.maximum(raw, 1), np.nan) - bg_disp
         sel = ~near & c & ~d & (cls == 0) & ~m & np.isfinite(ahead)
