@@ -13,7 +13,8 @@ rule-off mask; the colour background is the per-pixel median of the learning fra
 uses the mixture's top Gaussian). Prints per-video and mean F of each variant, the rule's pixels
 by trimap label, the fusion's wrong and right choices where the two masks disagree, and the
 far-from-edge colour-only pixels it leaves out (the feet on the floor) by how far their depth lies
-ahead of the background's (43.5 px m = fx * baseline of the presets)."""
+ahead of the background's (43.5 px m = fx * baseline of the presets). `rule_far_speckle` (twenty-second
+session): colour AND depth near the boundary of depth-mask speckle far from the person."""
 import sys
 import cv2
 import numpy as np
@@ -27,6 +28,22 @@ def alpha(p):
     return a / (65535. if a.max() > 255 else 255.)
 
 
+def near_of(d):
+    du = d.astype(np.uint8)
+    edge = cv2.dilate(du, np.ones((3, 3), np.uint8)) != cv2.erode(du, np.ones((3, 3), np.uint8))
+    return cv2.dilate(edge.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0
+
+
+def far_speckle_near(d):
+    """"Near" owed only to depth-mask components more than 10 px from every component of at least
+    300 px (the person): the speckle at the background's own depth edges (actor-4's chair)."""
+    n, lab, st, _ = cv2.connectedComponentsWithStats(d.astype(np.uint8), connectivity=8)
+    big = np.isin(lab, np.nonzero(st[:, cv2.CC_STAT_AREA] >= 300)[0]) & d
+    closeby = cv2.dilate(big.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (21, 21))) > 0
+    kept = np.isin(lab, np.unique(lab[closeby & d])) & d
+    return near_of(d) & ~near_of(kept)
+
+
 def load_frame(seq, out, f):
     """Ground truth > 0.5, colour, depth and fused masks, NMD classes, and "near a depth edge"."""
     g = alpha(f'{seq}/gt/alpha/{f:06d}.png') > 0.5
@@ -34,10 +51,7 @@ def load_frame(seq, out, f):
     d = rd(f'{out}/mask_depth/{f:06d}.png') > 127
     m = rd(f'{out}/mask/{f:06d}.png') > 127
     cls = rd(f'{out}/nmd_class/{f:06d}.png')
-    du = d.astype(np.uint8)
-    edge = cv2.dilate(du, np.ones((3, 3), np.uint8)) != cv2.erode(du, np.ones((3, 3), np.uint8))
-    near = cv2.dilate(edge.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0
-    return g, c, d, m, cls, near
+    return g, c, d, m, cls, near_of(d)
 
 
 def f_measure(c):
@@ -46,7 +60,7 @@ def f_measure(c):
 
 seq_root, out_root = sys.argv[1], sys.argv[2]
 names = ['fused', 'rule', 'union', 'rule_median3', 'union_median3', 'rule_chroma_floor3',
-         'union_chroma_floor3', 'rule_deviation40']
+         'union_chroma_floor3', 'rule_deviation40', 'rule_far_speckle']
 res = {n: [] for n in names}
 rule_by_label = np.zeros(3)
 wrong = right = 0
@@ -72,7 +86,8 @@ for i in range(1, 8):
         dev = np.abs(I - bg).max(2)
         variants = {'fused': m, 'rule': r, 'union': u, 'rule_median3': med(r), 'union_median3': med(u),
                     'rule_chroma_floor3': r & ~shadow, 'union_chroma_floor3': (c & ~shadow) | d,
-                    'rule_deviation40': r | (near & ~c & d & (cls == 0) & (dev >= 40))}
+                    'rule_deviation40': r | (near & ~c & d & (cls == 0) & (dev >= 40)),
+                    'rule_far_speckle': np.where(far_speckle_near(d), c & d, r)}
         for n, v in variants.items():
             cnt[n] += [np.sum(v & g), np.sum(v & ~g), np.sum(~v & g)]
         dis = c != d
