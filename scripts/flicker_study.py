@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """One-off study of where the flicker (dtSSD) of two mattings of one sequence comes from
-(src/matting/README.md, "Where the flicker is", twenty-first session). numpy + OpenCV.
+(src/matting/NOTES-matting.md, "Where the flicker is", twenty-first session). numpy + OpenCV.
 
 usage: scripts/flicker_study.py SEQ TEMPORAL_OUT CLOSED_FORM_OUT [FIRST]
   SEQ: e.g. `tele3d synth --scene actor-1 --out SEQ`

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""One-off study of the adaptive fusion's choices (src/matting/README.md, "Noise depth", the
+"""One-off study of the adaptive fusion's choices (src/matting/NOTES-foreground.md, "Noise depth", the
 twenty-first session's bullets). numpy + OpenCV (Debian's python3-opencv, /usr/bin/python3).
 
 usage: scripts/fusion_study.py SEQ_ROOT OUT_ROOT

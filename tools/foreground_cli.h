@@ -1,6 +1,6 @@
 #pragma once
 // The command-line options of foreground stages 1-3 shared by `tele3d matte` and
-// `tele3d eval masks` (the variants of the thesis' rules measured in src/matting/README.md),
+// `tele3d eval masks` (the variants of the thesis' rules measured in src/matting/NOTES-foreground.md),
 // bound directly to the pipeline's options.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

@@ -23,15 +23,15 @@ struct GmmOptions {
 
 // Optional cast-shadow test on the colour mask (not in the thesis; Horprasert et al. 1999):
 // a colour-foreground pixel darker than the background mean by a ratio in [beta_lo, beta_hi]
-// with nearly the same chromaticity is a shadow on the background. See README.md for the
+// with nearly the same chromaticity is a shadow on the background. See NOTES-foreground.md for the
 // measured effect.
 struct ColorShadowOptions {
-  bool enabled = true;    // ours (measured, README.md); false = the thesis' colour mask
+  bool enabled = true;    // ours (measured, NOTES-foreground.md); false = the thesis' colour mask
   // (0, beta_hi) darkest brightness ratio still taken as shadow. 0.4 (Horprasert-style) protects
   // dark clothing from the ungated test; with the depth gate, clothing in front of the wall is
   // excluded by its depth, and the strong cast shadows of a scene with little ambient light
   // (actor-4: ratio ~0.1) and the shadows of a dimmed scene (actor-5) are darker than 0.4, so
-  // the default is 0.05 (measured, README.md); the chroma test still rejects pixels too dark to
+  // the default is 0.05 (measured, NOTES-foreground.md); the chroma test still rejects pixels too dark to
   // have a reliable chromaticity.
   float beta_lo = 0.05f;
   float beta_hi = 0.95f;  // (beta_lo, 1] a shadow is at least this much darker
@@ -54,13 +54,13 @@ struct BackgroundModelOptions {
   // passes the previous frame's trimap: foreground and unknown band) learn at this fraction of
   // the online rate. 0: they are classified but not learned, so a person who stands still is
   // never absorbed; 1: KB's update everywhere, as OpenCV's MOG (a still person becomes
-  // background after ~90 frames at history 300). Measured: src/matting/README.md.
+  // background after ~90 frames at history 300). Measured: src/matting/NOTES-foreground.md.
   float foreground_rate_scale = 0.f;
   ColorShadowOptions color_shadow;
   int learn_frames = 60;      // [1, inf) background-only frames, rate 1/n (usually the sequence's)
   // (0, inf) ours: the depth-ahead mask (DepthAheadParams) marks measured depth at least this
   // many disparity steps in front of the background's; used by the adaptive fusion's colour
-  // rescue (TrimapOptions::color_rescue). 2 steps: the best of 1-4 on actor-1..7 (README.md,
+  // rescue (TrimapOptions::color_rescue). 2 steps: the best of 1-4 on actor-1..7 (NOTES-foreground.md,
   // stage 3); 1 step lets quantization noise on the wall through.
   float depth_ahead_steps = 2.f;
   void validate() const;

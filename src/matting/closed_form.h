@@ -49,7 +49,7 @@ struct ClosedFormOptions {
   double tol_global = 1e-9;    // (0, 1)
   int max_iter_global = 30000; // [1, 100000]
   // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
-  // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
+  // alpha (overlapping Schwarz; src/matting/NOTES-matting.md, "block truncation").
   int passes = 1;
 };
 

@@ -17,7 +17,7 @@ struct PreprocessOptions {
   int fill_pixels = 8;               // [3, 16] N valid pixels right of a shadow (trimmed mean)
   // [0, 8] px: z_left / z_right of the shadow test are the nearest / farthest valid depth within
   // this many px left / right of the run (0 = Yu's neighbours). 2 = the edge jitter of a
-  // Kinect-v1 (lateral noise + misregistration); see nmd_impl.h and src/matting/README.md.
+  // Kinect-v1 (lateral noise + misregistration); see nmd_impl.h and src/matting/NOTES-foreground.md.
   int edge_search_px = 2;
   // Ours: the NMD runs of the rows above and below vote on a run's class (see nmd_impl.h,
   // row_vote); false = Yu's per-scanline decision.

@@ -10,7 +10,7 @@
 //    8 nearest pixels by the 5x5 RGB patch distance, searched in the block's sub-volume within
 //    +-search_radius px and all 3 frames (the thesis: "most similar within a local spatiotemporal
 //    window centred at p"; MK = exp(-d^2/4) is already below 0.1 beyond 3 px). Choices where the
-//    thesis is ambiguous (src/matting/README.md has the measurements):
+//    thesis is ambiguous (src/matting/NOTES-matting.md has the measurements):
 //     - features: the patches are taken from a 3x3 binomial-smoothed copy of the volume
 //       (feature_blur), so the neighbour sets follow the image structure, not each frame's noise;
 //     - MK: the literal Hadamard product MK o L breaks the colour-line null space (alpha affine in
@@ -38,7 +38,7 @@
 // kBandUnionCurrent makes a pixel of the current frame unknown when it is unknown in the previous
 // or next frame too (partition, windows and constraints use this union; it is solved wherever
 // the band passes near it); kBandUnionAll widens the neighbours' bands the same way. Measured
-// over actor-1..7 and the composites (src/matting/README.md): the union lowers dtSSD only from
+// over actor-1..7 and the composites (src/matting/NOTES-matting.md): the union lowers dtSSD only from
 // 0.898x to 0.870x closed-form's (neither reaches 0.7x) at 2-3x the work per frame, which keeps
 // actor-1 frames far from 300 frames/s on the GPU, so the default is the literal reading.
 // Beyond the thesis (previous_alpha_weight, 0 = the thesis' method and the default; was 3 with the block solve): the colour-line
@@ -76,7 +76,7 @@ enum BandUnion : int {
 // every multiprocessor at once (block_matting_cuda.cu). Why the default: the blocks truncate the
 // system (the hair's alpha depends on known pixels beyond any block's context), and the
 // whole-frame solve is both closer to ground truth and faster on the GPU (one cooperative CG
-// instead of a slowest block); measured in src/matting/README.md ("Global solve").
+// instead of a slowest block); measured in src/matting/NOTES-matting.md ("Global solve").
 
 struct TemporalMattingOptions {
   double epsilon = 1e-7;       // colour-line regulariser of each window [0, 1]
@@ -101,12 +101,12 @@ struct TemporalMattingOptions {
   // Grown up to this until known FG and BG are inside [margin, 64]. 8 (was 16 until session 9):
   // over actor-1..7 and the composites MAD / MSE / dtSSD ratios to closed-form 0.971 / 0.951 /
   // 0.898 against 0.959 / 0.934 / 0.884 with 16, at 0.67x the GPU time per actor-1 frame
-  // (H200: 3.01 against 4.48 ms; src/matting/README.md).
+  // (H200: 3.01 against 4.48 ms; src/matting/NOTES-matting.md).
   int max_margin = 8;
   int max_iter = 300;          // CG iterations per block [1, 100000]
   double tol = 1e-6;           // CG stops at |r| <= tol * max(|b|, lambda)
   // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
-  // alpha (overlapping Schwarz; src/matting/README.md, "block truncation").
+  // alpha (overlapping Schwarz; src/matting/NOTES-matting.md, "block truncation").
   int passes = 1;
 };
 

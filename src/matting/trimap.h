@@ -26,7 +26,7 @@ struct TrimapOptions {
   int window_radius = 3;             // [0, 8] nearest depth boundary searched in (2r+1)^2 (7x7)
   int boundary_distance = 5;         // [1, inf) colour mask when a boundary is closer than this
   int diamond_radius = 2;            // [1, 8] structuring element |dx|+|dy| <= r (5x5 diamond)
-  // Ours, adaptive fusion only (mask_impl.h FuseMasks; measured in README.md); 0 / false = the
+  // Ours, adaptive fusion only (mask_impl.h FuseMasks; measured in NOTES-foreground.md); 0 / false = the
   // thesis' rule. Near a depth boundary the colour mask OR the depth mask's measured-depth
   // pixels eroded this many steps of the 3x3 cross (those at least r px inside it):
   int depth_interior_radius = 1;     // [0, 8]
@@ -44,11 +44,11 @@ struct TrimapOptions {
   // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice. The
   // rule decides the binary mask only: the trimap is built from the mask without it (those pixels
   // lie in its unknown band anyway). Needs the NMD classes (TrimapEvidence). Measured in
-  // README.md, "Noise depth": the masks' F +0.0012, the trimaps and mattes unchanged.
+  // NOTES-foreground.md, "Noise depth": the masks' F +0.0012, the trimaps and mattes unchanged.
   bool noise_depth = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
-  // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in README.md): known-background
+  // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in NOTES-foreground.md): known-background
   // pixels on thin lines (<= 3 px) whose colour deviates from the background model by more than
   // detail_contrast levels above the pixels 2 px to either side, within detail_margin (L1) of the
   // unknown band, become unknown: hair-strand tips, which neither mask detects. Needs the colour

@@ -105,7 +105,7 @@ TEST(FusionGroundTruth, ThinBoundaryDropsDepthSpeckleAtBackgroundEdges) {
 TEST(FusionGroundTruth, NoiseDepthDropsTheBlendedRimOfNoiseFilledPixels) {
   // Near the silhouette the colour mask takes blended rim pixels (alpha < 0.5) for foreground;
   // where stage 2 filled their depth as noise, the depth mask (the joint-bilateral fill's
-  // colour-matched choice) is right more often (src/matting/README.md, "Noise depth").
+  // colour-matched choice) is right more often (src/matting/NOTES-foreground.md, "Noise depth").
   matting::TrimapOptions off, on;
   off.noise_depth = false;
   on.noise_depth = true;

@@ -17,7 +17,7 @@
 //  - Ours, selective update (not in KB's paper nor in OpenCV's MOG): where the optional hold mask
 //    is nonzero, the frame's rate is held_learning_rate instead (0 by default: classify only).
 //    Without it a person who stands still for ~90 frames (1/300 rate, T = 0.7) becomes
-//    background; see src/matting/README.md, "Selective update".
+//    background; see src/matting/NOTES-foreground.md, "Selective update".
 // Loop range: every pixel of the frame; no neighbours, so no border policy.
 #include <cstdint>
 

@@ -68,7 +68,7 @@ struct MaskBoundary {
 // threshold inside the (2r+1)^2 window, else the depth mask (with the thesis' 7x7 window and
 // distance 5, any boundary pixel of the window qualifies: the farthest is sqrt(18) < 5 away).
 // Window pixels outside the image are skipped. Extensions of the adaptive rule (ours, each a
-// FusionParams flag; all off = the thesis' rule; measured in src/matting/README.md):
+// FusionParams flag; all off = the thesis' rule; measured in src/matting/NOTES-foreground.md):
 //  - depth_interior: near a boundary, colour OR depth_interior (the depth mask's pixels with
 //    measured depth, MeasuredMask, eroded by TrimapGenerator with the 3x3 cross). The depth edge
 //    is unreliable by 1-2 px (lateral noise, colour/depth misregistration), and hole-filled depth

@@ -100,7 +100,7 @@ T3D_HD inline int run_class(ImageView<const std::uint16_t> cur, ImageView<const 
   // background, whose disparity the depth model knows: a run of at least bg_min_px no longer
   // than fb / z_left - d_bg + 1 px (d_bg: the farthest top-ranked background disparity over
   // the run, in px; +1 px for the edge jitter) is a shadow on the background. Measured in
-  // src/matting/README.md (stage 2); bg_min_px 3 keeps the 1-2 px dropouts at near depth edges.
+  // src/matting/NOTES-foreground.md (stage 2); bg_min_px 3 keeps the 1-2 px dropouts at near depth edges.
   if (bg.empty() || p.bg_min_px <= 0 || len < p.bg_min_px) return kRunNoise;
   float d_bg = 0.f;
   bool known = false;

@@ -242,7 +242,7 @@ void solve_blocks(const BlockPlan& plan, const Frames& frames, const SolveParams
   int max_it = 0;
   double max_res = 0;
   // T3D_MATTING_PROFILE=1: phase times and system sizes per frame on stderr; 2: also each block's
-  // windows and CG iterations (its cost; src/matting/README.md, "where the work is").
+  // windows and CG iterations (its cost; src/matting/NOTES-matting.md, "where the work is").
   const char* profile_env = std::getenv("T3D_MATTING_PROFILE");
   const int profile = profile_env ? std::atoi(profile_env) : 0;
   std::vector<int> block_iter(profile >= 2 ? nb : 0);

@@ -35,7 +35,7 @@ struct ActiveCsr {
 // The scratch vectors of the assembly and the CG, kept between frames by the solver
 // (SolveWorkspace): an actor-1 frame's system needs ~80 MB of them, and fresh allocations of that
 // size are fresh pages, faulted in and zeroed every frame (measured on actor-1 frames: the
-// assembly 2.1x faster with them kept; src/matting/README.md). Only capacity carries over; every
+// assembly 2.1x faster with them kept; src/matting/NOTES-matting.md). Only capacity carries over; every
 // buffer is rewritten before it is read.
 struct ImageCgBuffers {
   std::vector<int> pos, inc_ptr, inc, fill;
