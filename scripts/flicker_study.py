@@ -10,7 +10,8 @@ usage: scripts/flicker_study.py SEQ TEMPORAL_OUT CLOSED_FORM_OUT [FIRST]
 Per method: summed dtSSD^2 per transition and its shares by trimap label pair and by jump size,
 the share of the 20 worst transitions, the squared alpha error of the median frame and of the
 worst ones, with the part at known pixels (the trimap's labels), and the exact closed-form's MAE
-in the unknown band by L1 distance to the nearest known pixel."""
+in the unknown band by L1 distance to the nearest known pixel; then both methods by the
+silhouette's speed."""
 import sys
 import cv2
 import numpy as np
@@ -84,3 +85,25 @@ for name, out in outs.items():
     if band:
         print('  band MAE by distance to a known pixel:',
               {f'{s} {k} px': round(v[1] / max(v[0], 1), 4) for (s, k), v in sorted(band.items())})
+
+# By the silhouette's speed (twenty-second session): per transition, sum |g_t - g_t-1| over the
+# ground truth's gradient magnitude (central differences), i.e. px per frame along the contour;
+# the two methods' summed dtSSD^2 per speed bin and their ratio.
+bins = [0, 0.5, 1, 2, 4, np.inf]
+acc = np.zeros((len(bins) - 1, 3))
+prev = None
+for f in frames:
+    g = alpha(f'{seq}/gt/alpha/{f:06d}.png')
+    a = {n: alpha(f'{o}/alpha/{f:06d}.png') for n, o in outs.items()}
+    if prev is not None:
+        gp, ap = prev
+        gy, gx = np.gradient(g)
+        speed = np.abs(g - gp).sum() / max(np.hypot(gx, gy).sum(), 1.)
+        k = int(np.searchsorted(bins, speed, side='right')) - 1
+        acc[k] += [1] + [(((a[n] - ap[n]) - (g - gp)) ** 2).sum() for n in outs]
+    prev = (g, a)
+print('by silhouette speed (px per frame): transitions, dtSSD^2 per transition temporal / closed-form, ratio, sqrt')
+for k in range(len(bins) - 1):
+    n, ta, tb = acc[k]
+    if n:
+        print(f'  {bins[k]}-{bins[k + 1]}: {int(n)}, {ta / n:.1f} / {tb / n:.1f}, {ta / tb:.3f}, {np.sqrt(ta / tb):.3f}')
