@@ -128,9 +128,9 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
              noise ? seed_.view() : ImageView<std::uint8_t>{}, p, d);
   // With the noise-depth rule the trimap is built from the mask without it (FuseMasks' seed):
   // the rule decides the binary mask, and 99.6 % of the pixels it changes lie in the seed's
-  // unknown band anyway (actor-1..7, src/matting/NOTES-foreground.md "Noise depth"). Dilating the ruled
-  // mask narrowed the band (coverage 0.990 -> 0.982); eroding it moved the known foreground at
-  // gaps between the arms and the torso and cost the mattes (temporal MSE 1.01 -> 1.03).
+  // unknown band anyway (actor-1..7, NOTES-foreground.md, "Noise depth"). Dilating the ruled mask
+  // narrowed the band (coverage 0.990 -> 0.982); eroding it moved the known foreground at gaps
+  // between the arms and the torso and cost the mattes (temporal MSE 1.01 -> 1.03).
   const Image<std::uint8_t>& band_mask = noise ? seed_ : mask;
   morph(band_mask, eroded_, opt_.erode_iterations, false, opt_.diamond_radius);
   morph(band_mask, dilated_, opt_.dilate_iterations, true, opt_.diamond_radius);

@@ -44,7 +44,8 @@ struct TrimapOptions {
   // dropout pixels) takes the depth mask, the joint-bilateral fill's colour-matched choice. The
   // rule decides the binary mask only: the trimap is built from the mask without it (those pixels
   // lie in its unknown band anyway). Needs the NMD classes (TrimapEvidence). Measured in
-  // NOTES-foreground.md, "Noise depth": the masks' F +0.0012, the trimaps and mattes unchanged.
+  // NOTES-foreground.md, "Noise depth": the masks' F +0.0012, the trimaps unchanged, so every
+  // matting method's alpha too; bgsub (the binary mask as alpha) MAD 4.52 -> 4.41.
   bool noise_depth = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
