@@ -50,6 +50,8 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
     debug->label_here.resize(W, H, Device::CPU);
     debug->jitter_mean_x.resize(W, H, Device::CPU);
     debug->jitter_sigma.resize(W, H, Device::CPU);
+    debug->dropout_site.resize(W, H, Device::CPU);
+    debug->dropout_probability = P.dropout;
   }
   white_.resize(N);
   tmp_.resize(N);
@@ -184,6 +186,7 @@ void Sensor::measure(const RenderLayers& in, const SensorParams& P, const Intrin
         debug->label_here(x, y) = measure_at(x, y, n2, q2);
         debug->jitter_mean_x(x, y) = mean_x;
         debug->jitter_sigma(x, y) = sl;
+        debug->dropout_site(x, y) = edge_[i];
         debug->noisy_m(x, y) = n2;
         debug->quantized_m(x, y) = zq;
       }

@@ -39,6 +39,11 @@ struct SensorDebug {
   // is label_here of that source, the class the pixel itself would get without jitter.
   Image<std::uint8_t> label_here;
   Image<float> jitter_mean_x, jitter_sigma;
+  // Where a dropout may be drawn: 1 on depth-edge pixels (the draw, with probability
+  // dropout_probability, is made there when no other NMD cause applies), else 0. An oracle that
+  // knows the scene but not the draws uses these instead of label_here's dropouts.
+  Image<std::uint8_t> dropout_site;
+  float dropout_probability = 0.f;
 };
 
 class Sensor {
