@@ -73,7 +73,7 @@ class Temporal : public MatteMethod {
       ms_ += ms_since(t0);
       return out;
     }
-    buf_.push_back({raw.color.to(device_), r.trimap.to(device_), r.index});
+    buf_.push_back({tm_.input_colour(raw.color, device_), r.trimap.to(device_), r.index});
     std::vector<MatteOutput> out;
     // Solve the middle frame once its next frame is here (the first frame: once frame 1 is).
     if (buf_.size() == 2 && !started_) out.push_back(solve(nullptr, &buf_[0], &buf_[1]));

@@ -33,6 +33,7 @@ OnlineAlpha OnlineMatting::matte(const ForegroundResult* prev, const ForegroundR
 }
 
 void OnlineMatting::add(ForegroundResult&& r, std::vector<OnlineAlpha>& out) {
+  if (matting_.options().denoise_frames > 0) r.color = matting_.input_colour(r.color, device_);
   pending_.push_back(std::move(r));
   if (pending_.size() == 2 && !started_) {  // the first frame: no previous one
     out.push_back(matte(nullptr, pending_[0], &pending_[1]));

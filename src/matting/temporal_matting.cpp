@@ -34,6 +34,10 @@ void validate(const TemporalMattingOptions& o) {
   if (o.passes < 1 || o.passes > 2) throw UsageError("temporal matting: passes must be 1 or 2");
   if (o.band_union < kBandUnionOff || o.band_union > kBandUnionAll)
     throw UsageError("temporal matting: band_union must be 0, 1 or 2");
+  if (o.denoise_frames < 0 || o.denoise_frames > 255)
+    throw UsageError("temporal matting: denoise_frames must be in [0, 255]");
+  if (o.denoise_levels < 1 || o.denoise_levels > 255)
+    throw UsageError("temporal matting: denoise_levels must be in [1, 255]");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
@@ -56,6 +60,8 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "feature_blur") o.feature_blur = val() != 0;
     else if (k == "band_union") o.band_union = m.whole();
     else if (k == "passes") o.passes = m.whole();
+    else if (k == "denoise_frames") o.denoise_frames = m.whole();
+    else if (k == "denoise_levels") o.denoise_levels = m.whole();
     else if (k == "solver" && (m.text == "global" || m.text == "blocks"))
       o.partition = m.text == "global" ? global_partition() : PartitionOptions{};
     else if (k == "solver")
@@ -67,7 +73,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
                        "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes, "
-                       "solver, block_width, block_height, max_unknowns)");
+                       "denoise_frames, denoise_levels, solver, block_width, block_height, max_unknowns)");
   });
   validate(o);
   return o;
@@ -84,8 +90,13 @@ PlanOptions plan_options(const TemporalMattingOptions& opt, Device device) {
 }
 
 TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
-    : opt_(opt), solver_(std::make_unique<BlockMattingSolver>()) {
+    : opt_(opt), solver_(std::make_unique<BlockMattingSolver>()),
+      denoiser_(opt.denoise_frames, opt.denoise_levels) {
   validate(opt_);
+}
+
+Image<Rgb8> TemporalMatting::input_colour(const Image<Rgb8>& color, Device device) {
+  return opt_.denoise_frames > 0 ? denoiser_.apply(color, device) : color.to(device);
 }
 
 void TemporalMatting::reset() {
@@ -94,6 +105,7 @@ void TemporalMatting::reset() {
   solver_->set_cuda_launch(launch);
   plan_ = {};
   last_alpha_ = {};
+  denoiser_.reset();
 }
 
 Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFrame& cur,

@@ -57,6 +57,7 @@
 #include "core/image.h"
 #include "core/memory.h"
 #include "kernels/matting/block_matting.h"
+#include "matting/colour_denoiser.h"
 #include "matting/trimap_blocks_plan.h"
 #include "matting/trimap_blocks.h"
 
@@ -108,6 +109,11 @@ struct TemporalMattingOptions {
   // Passes over the blocks, 1 or 2: the second holds each block's context ring to the first's
   // alpha (overlapping Schwarz; src/matting/NOTES-matting.md, "block truncation").
   int passes = 1;
+  // Temporal colour denoising of the input (ours, beyond the thesis; colour_denoiser.h): a still
+  // pixel's colour is its mean over up to denoise_frames frames [0, 255], 0 = off (the thesis'
+  // input); a pixel is still while every channel stays within denoise_levels [1, 255] of it.
+  int denoise_frames = 0;
+  int denoise_levels = 6;
 };
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
@@ -139,8 +145,14 @@ class TemporalMatting {
   Image<float> process(const MatteFrame& prev, const MatteFrame& cur, const MatteFrame& next,
                        Device device);
 
+  // The colour of the next frame that enters the matting, as process() must receive it: with
+  // denoise_frames > 0 the denoised colour (ColourDenoiser: call once per frame, in sequence
+  // order), else a copy; on `device`.
+  Image<Rgb8> input_colour(const Image<Rgb8>& color, Device device);
+
   // Forgets the previous frame's alpha (used by previous_alpha_weight and warm_start: process()
-  // must then be called in sequence order; a call without `prev` starts a new sequence).
+  // must then be called in sequence order; a call without `prev` starts a new sequence) and the
+  // denoiser's means.
   void reset();
 
   const BlockSolveStats& stats() const { return solver_->stats(); }
@@ -156,6 +168,7 @@ class TemporalMatting {
   BlockPlan plan_;
   PinnedHostBuffer trimap_host_;  // CUDA: the current frame's trimap, downloaded for the host plan
   Image<float> last_alpha_;  // the previous call's result (on its device)
+  ColourDenoiser denoiser_;
   double plan_ms_ = 0;
 };
 

@@ -28,6 +28,11 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(o.margin, d.margin);
   EXPECT_EQ(o.max_iter, d.max_iter);
   EXPECT_EQ(o.neighbours, d.neighbours);
+  EXPECT_EQ(o.denoise_frames, 0);  // off by default: the thesis' input
+  const TemporalMattingOptions dn = parse_temporal_options("temporal:denoise_frames=8:denoise_levels=9");
+  EXPECT_EQ(dn.denoise_frames, 8);
+  EXPECT_EQ(dn.denoise_levels, 9);
+  EXPECT_EQ(dn.max_margin, d.max_margin);
   // The partition (thesis 4.5.2) of the ablations: one block over the whole image, for example.
   const TemporalMattingOptions p =
       parse_temporal_options("temporal:block_width=640:block_height=480:max_unknowns=1000000");
@@ -54,7 +59,9 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
   for (const char* spec : {"closed-form", "temporalx", "temporal:band_union", "temporal:band_union=zero",
                            "temporal:tol=1e-5x", "temporal:no_such_key=1", "temporal:neighbours=9",
                            "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5",
-                           "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact"})
+                           "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact",
+                           "temporal:denoise_frames=-1", "temporal:denoise_frames=256",
+                           "temporal:denoise_levels=0", "temporal:denoise_frames=2.5"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
 

@@ -23,6 +23,14 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device) 
   T3D_DISPATCH(device, feature_blur, in, out);
 }
 
+void colour_denoise(const kernels::matting::ColourDenoise& k, Device device) {
+  require_same_size(k.in, k.out, "colour_denoise");
+  require_same_size(k.in, k.count, "colour_denoise");
+  if (k.mean.width != 3 * k.in.width || k.mean.height != k.in.height)
+    throw std::invalid_argument("colour_denoise: the mean must be 3 W x H");
+  T3D_DISPATCH(device, colour_denoise, k);
+}
+
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device) {
   if (trimap.width != alpha.width || trimap.height != alpha.height)
     throw std::invalid_argument("trimap_alpha: trimap and alpha sizes differ");

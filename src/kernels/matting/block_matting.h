@@ -108,6 +108,10 @@ class BlockMattingSolver {
 // out = FeatureBlur(in) (matting_impl.h) on `device`; same size.
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device);
 
+// One frame of ColourDenoise (matting_impl.h) on `device`: reads in, updates mean (3 W x H) and
+// count, writes out (all W x H but mean; std::invalid_argument otherwise).
+void colour_denoise(const kernels::matting::ColourDenoise& k, Device device);
+
 // alpha = 1 where trimap is 255, else 0, on `device` (same size).
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device);
 
@@ -122,6 +126,7 @@ void fill_mk_table(kernels::matting::SolveParams& params, double sigma);
 
 namespace cpu {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void colour_denoise(const kernels::matting::ColourDenoise& k);
 void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
@@ -133,6 +138,7 @@ void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
 }
 namespace cuda {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
+void colour_denoise(const kernels::matting::ColourDenoise& k);
 void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,

@@ -24,6 +24,8 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out) {
 
 void band_union(const BandUnion& k) { parallel_for_2d_cpu(k.out.width, k.out.height, k); }
 
+void colour_denoise(const ColourDenoise& k) { parallel_for_2d_cpu(k.out.width, k.out.height, k); }
+
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) {
   parallel_for_2d_cpu(alpha.width, alpha.height, TrimapAlpha{trimap, alpha});
 }

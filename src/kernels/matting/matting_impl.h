@@ -576,6 +576,40 @@ struct FeatureBlur {
   }
 };
 
+// Temporal colour denoising of temporal matting's input (ours; TemporalMattingOptions::
+// denoise_frames). Per pixel, the running mean of its colour over the frames in which it stayed
+// within `levels` of that mean on every channel (still), at most max_frames of them; a pixel that
+// moved restarts from its own colour. The colour-line windows read sensor noise along F - B as an
+// alpha change in every frame; averaging a still pixel over time removes that flicker. Fixed
+// point (1/256 level, integer division) so that both backends agree exactly.
+struct ColourDenoise {
+  ImageView<const Rgb8> in;
+  ImageView<std::uint16_t> mean;  // width 3 W: r, g, b of each pixel, 1/256 levels
+  ImageView<std::uint8_t> count;  // frames in the mean; 0: none yet (the first frame)
+  ImageView<Rgb8> out;
+  int max_frames, levels;
+  T3D_HD void operator()(int x, int y) const {
+    const Rgb8 c = in(x, y);
+    const int v[3] = {c.r * 256, c.g * 256, c.b * 256};
+    std::uint16_t* m = mean.row(y) + 3 * x;
+    int n = count(x, y);
+    bool still = n > 0;
+    for (int k = 0; k < 3 && still; ++k) {
+      const int d = v[k] - int(m[k]);
+      still = (d < 0 ? -d : d) < levels * 256;
+    }
+    n = still ? (n < max_frames ? n + 1 : max_frames) : 1;
+    int o[3];
+    for (int k = 0; k < 3; ++k) {
+      const int mk = still ? int(m[k]) + (v[k] - int(m[k])) / n : v[k];
+      m[k] = std::uint16_t(mk);
+      o[k] = (mk + 128) >> 8;
+    }
+    count(x, y) = std::uint8_t(n);
+    out(x, y) = Rgb8{std::uint8_t(o[0]), std::uint8_t(o[1]), std::uint8_t(o[2])};
+  }
+};
+
 // out = own, with 128 where own is known but one of the `count` (0..2) others is unknown: the
 // union of the unknown bands, known labels kept outside it (temporal matting's band_union).
 struct BandUnion {
