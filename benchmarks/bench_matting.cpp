@@ -1,11 +1,13 @@
 // Closed-form (block solver) and temporal matting per 640x480 frame with an ellipse trimap band
 // ~8 px wide, device-resident inputs, on each device; plus the global closed form: Eigen LDLT on
-// the CPU, and the same system by CG (solver=global-cg) on each device.
+// the CPU, and the same system by CG (solver=global-cg) on each device; the temporal colour
+// denoising of one frame on each device.
 #include <cmath>
 
 #include "bench_util.h"
 #include "core/image.h"
 #include "matting/closed_form.h"
+#include "matting/colour_denoiser.h"
 #include "matting/temporal_matting.h"
 
 namespace {
@@ -86,6 +88,20 @@ void temporal_plan(benchmark::State& state, Device d) {
   for (auto _ : state) benchmark::DoNotOptimize(build_block_plan(partition_trimap(tv[1], o.partition), tv, 3, po));
 }
 
+// Temporal colour denoising of one frame (temporal:denoise_frames=8), device-resident input and
+// output: the cost the option adds in front of the matting.
+void colour_denoise(benchmark::State& state, Device d) {
+  const Scene h = make_scene();
+  Image<Rgb8> c[3];
+  for (int i = 0; i < 3; ++i) c[i] = h.color[i].to(d);
+  ColourDenoiser dn(8, 6);
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dn.apply(c[k++ % 3], d));
+    synchronize(d);  // the kernel is asynchronous on CUDA
+  }
+}
+
 void closed_form_global(benchmark::State& state) {
   const Scene h = make_scene();
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(h.color[1], h.trimap[1]));
@@ -99,6 +115,7 @@ T3D_BENCH_REGISTER(matting)() {
     closed_form(s, d, ClosedFormSolver::GlobalCg);
   });
   bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
+  bench::register_on_devices("matting/colour_denoise_640x480", colour_denoise);
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
                                  [](benchmark::State& s) { temporal(s, Device::CUDA, bench::cg_launch(s)); })
