@@ -136,17 +136,22 @@ void temporal_actor(benchmark::State& state, Device d, const CudaCgLaunch& launc
     state.SkipWithError("the actor-1 clip changed length: update kActorClipFrames");
     return;
   }
-  std::vector<Image<Rgb8>> c;
+  std::vector<Image<Rgb8>> raw, c;
   std::vector<Image<std::uint8_t>> t;
-  for (int i = 0; i < n; ++i) c.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
+  for (int i = 0; i < n; ++i) raw.push_back(h.color[i].to(d)), t.push_back(h.trimap[i].to(d));
   TemporalMatting tm(bench_options());
   tm.set_cuda_launch(launch);
+  // With denoise_frames > 0 the matting sees the clip denoised in sequence order (made here,
+  // untimed); each iteration also denoises the frame that arrives (its cost; output discarded).
+  const bool denoise = bench_options().denoise_frames > 0;
+  for (int i = 0; i < n; ++i) c.push_back(denoise ? tm.input_colour(raw[i], d) : raw[i].clone());
   label_options(state);
   Image<float> host(c[0].width(), c[0].height(), Device::CPU);  // the alpha download is counted
   double windows_ms = 0, cg_ms = 0, plan_ms = 0, iter = 0, slowest_us = 0, slowest_vars = 0, slowest_iter = 0;
   int step = 0;
   for (auto _ : state) {
     const int k = 1 + replay_source(step++, n - 2);  // interior frames: both neighbours exist
+    if (denoise) benchmark::DoNotOptimize(tm.input_colour(raw[k + 1], d));
     host.copy_from(tm.process({&c[k - 1], &t[k - 1]}, {&c[k], &t[k]}, {&c[k + 1], &t[k + 1]}, d));
     windows_ms += tm.stats().windows_ms, cg_ms += tm.stats().cg_ms, plan_ms += tm.last_plan_ms();
     iter += tm.stats().max_iterations;

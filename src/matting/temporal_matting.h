@@ -111,8 +111,12 @@ struct TemporalMattingOptions {
   int passes = 1;
   // Temporal colour denoising of the input (ours, beyond the thesis; colour_denoiser.h): a still
   // pixel's colour is its mean over up to denoise_frames frames [0, 255], 0 = off (the thesis'
-  // input); a pixel is still while every channel stays within denoise_levels [1, 255] of it.
-  int denoise_frames = 0;
+  // input); a pixel is still while every channel stays within denoise_levels [1, 255] of it
+  // (6: 4 sigma of the synthetic sensor's colour noise, 1.5 levels). Default 8 since the
+  // twenty-third session: over actor-1..7 and the composites MAD / MSE / dtSSD ratios to the
+  // exact closed-form 0.947 / 0.929 / 0.799 against 0.983 / 0.948 / 0.856 without
+  // (src/matting/NOTES-matting.md, "Temporal colour denoising").
+  int denoise_frames = 8;
   int denoise_levels = 6;
 };
 

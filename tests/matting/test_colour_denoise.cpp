@@ -146,7 +146,9 @@ TEST_P(ColourDenoise, LowersTemporalMattingsFlickerOnAStaticNoisyScene) {
   TemporalMattingOptions with;
   with.denoise_frames = 8;
   with.denoise_levels = 12;
-  TemporalMatting plain_tm, denoised_tm(with);
+  TemporalMattingOptions without;
+  without.denoise_frames = 0;
+  TemporalMatting plain_tm(without), denoised_tm(with);
   std::vector<Image<Rgb8>> raw, den;
   std::vector<Image<std::uint8_t>> t;
   for (int f = 0; f < n; ++f) {

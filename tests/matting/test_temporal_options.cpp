@@ -28,7 +28,8 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(o.margin, d.margin);
   EXPECT_EQ(o.max_iter, d.max_iter);
   EXPECT_EQ(o.neighbours, d.neighbours);
-  EXPECT_EQ(o.denoise_frames, 0);  // off by default: the thesis' input
+  EXPECT_EQ(o.denoise_frames, d.denoise_frames);
+  EXPECT_EQ(parse_temporal_options("temporal:denoise_frames=0").denoise_frames, 0);  // the thesis' input
   const TemporalMattingOptions dn = parse_temporal_options("temporal:denoise_frames=8:denoise_levels=9");
   EXPECT_EQ(dn.denoise_frames, 8);
   EXPECT_EQ(dn.denoise_levels, 9);
