@@ -49,19 +49,20 @@ TEST_P(OnlineMattingTest, EveryFrameOnceInOrderAsTheExplicitComposition) {
   const std::vector<OnlineAlpha> online = run_online(s, device());
   ASSERT_EQ(int(online.size()), kFrames);
   // Reference: all stage 1-3 results first, then temporal matting frame by frame with the
-  // neighbours (none before the first and after the last frame).
+  // neighbours (none before the first and after the last frame), each frame's colour passed
+  // through the matting's input (the temporal colour denoising) once, in order.
   ForegroundOptions o;
   o.device = device();
   ForegroundPipeline p(s.info(kFrames, kBackground), o);
   std::vector<ForegroundResult> fg;
   std::vector<Image<Rgb8>> color;
+  TemporalMatting tm;
   for (int t = 0; t < kFrames; ++t) {
     const Frame f = box_frame(s, t);
-    color.push_back(f.color.to(device()));
+    color.push_back(tm.input_colour(f.color, device()));
     if (auto r = p.push(f)) fg.push_back(std::move(*r));
   }
   fg.push_back(std::move(*p.flush()));
-  TemporalMatting tm;
   int unknown_frames = 0;
   for (int t = 0; t < kFrames; ++t) {
     const MatteFrame prev = t > 0 ? MatteFrame{&color[t - 1], &fg[t - 1].trimap} : MatteFrame{};
