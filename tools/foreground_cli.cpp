@@ -43,6 +43,10 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                "adaptive fusion near a depth edge: colour-foreground pixels whose depth was filled as "
                "noise take the depth mask in the binary mask; the trimap is built without the rule "
                "(default on; --no-noise-depth: the colour mask)");
+  app.add_flag("--hole-color,!--no-hole-color", fo.trimap.hole_color,
+               "adaptive fusion in the background's own depth holes (depth missing in most learning "
+               "frames): pixels whose depth is a noise fill take the colour mask (default on; "
+               "--no-hole-color: the usual rule)");
   app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
@@ -90,6 +94,7 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"camouflage_radius", fo.trimap.camouflage_radius},
           {"camouflage_interior", fo.trimap.camouflage_interior},
           {"noise_depth", fo.trimap.noise_depth},
+          {"hole_color", fo.trimap.hole_color},
           {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},

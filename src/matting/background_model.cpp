@@ -43,9 +43,10 @@ BackgroundModel::BackgroundModel(BackgroundModelOptions options) : opt_(options)
 }
 
 void BackgroundModel::on_reset() {
-  frames_ = 0;
+  frames_ = hole_vote_frames_ = 0;
   color_model_ = Image<GaussRgb>();
   depth_model_ = Image<Gauss1>();
+  hole_votes_ = Image<std::uint8_t>();
 }
 
 float BackgroundModel::next_learning_rate() const {
@@ -137,6 +138,16 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
     mask_ahead->resize(depth.width(), depth.height(), d);
     depth_ahead_mask(depth.view(), depth_model_.cview(), nmd_class->cview(), mask_ahead->view(),
                      DepthAheadParams{opt_.depth.nmixtures, opt_.depth_ahead_steps}, to_disp, d);
+  }
+  if (nmd_class && frames_ < opt_.learn_frames) {  // learning frames: the background alone
+    if (hole_votes_.width() != depth.width() || hole_votes_.height() != depth.height() ||
+        hole_votes_.device() != d) {
+      hole_votes_ = Image<std::uint8_t>(depth.width(), depth.height(), d);
+      hole_votes_.set_zero();
+      hole_vote_frames_ = 0;
+    }
+    depth_hole_votes(nmd_class->cview(), hole_votes_.view(), d);
+    hole_vote_frames_ = std::min(hole_vote_frames_ + 1, 255);
   }
   if (color_deviation) {
     color_deviation->resize(color.width(), color.height(), d);

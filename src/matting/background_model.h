@@ -88,6 +88,12 @@ class BackgroundModel : public FrameStage {
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 
   int frames_seen() const { return frames_; }
+  // Ours, for the adaptive fusion's hole rule (TrimapOptions::hole_color): per pixel, the number of
+  // learning frames so far whose depth was missing (nmd_class not valid; counted when process()
+  // gets nmd_class), and how many learning frames were counted (at most learn_frames: the
+  // background is the background-only frames' alone). Empty before the first frame.
+  const Image<std::uint8_t>& hole_votes() const { return hole_votes_; }
+  int hole_vote_frames() const { return hole_vote_frames_; }
   // The depth mixture (options().depth.nmixtures Gaussians per pixel, top-ranked first, in
   // disparity units; empty before the first frame), for the preprocessing's background rule.
   const Image<Gauss1>& depth_model() const { return depth_model_; }
@@ -101,7 +107,8 @@ class BackgroundModel : public FrameStage {
   BackgroundModelOptions opt_;
   Image<GaussRgb> color_model_;
   Image<Gauss1> depth_model_;
-  int frames_ = 0;
+  Image<std::uint8_t> hole_votes_;
+  int frames_ = 0, hole_vote_frames_ = 0;
 };
 
 }  // namespace t3d::matting

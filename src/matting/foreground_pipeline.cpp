@@ -107,7 +107,8 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
-    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap, {ahead, &r.nmd_class, deviation});
+    trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap,
+                    {ahead, &r.nmd_class, deviation, &background_.hole_votes(), background_.hole_vote_frames()});
     if (!r.background_frame) {
       hold_.resize(r.trimap.width(), r.trimap.height(), d);
       hold_.copy_from(r.trimap);

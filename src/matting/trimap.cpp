@@ -88,10 +88,11 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   if (mask_depth.device() != d || mask_depth.width() != mask_color.width() ||
       mask_depth.height() != mask_color.height())
     throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
-  for (const Image<std::uint8_t>* e : {evidence.ahead, evidence.nmd_class, evidence.color_deviation})
+  for (const Image<std::uint8_t>* e :
+       {evidence.ahead, evidence.nmd_class, evidence.color_deviation, evidence.hole_votes})
     if (e && (e->device() != d || e->width() != mask_color.width() || e->height() != mask_color.height()))
       throw std::invalid_argument(
-          "TrimapGenerator: depth-ahead mask, NMD classes or colour deviation differ from the masks");
+          "TrimapGenerator: depth-ahead mask, NMD classes, colour deviation or hole votes differ from the masks");
   const int w = mask_color.width(), h = mask_color.height();
   boundary_.resize(w, h, d);
   mask.resize(w, h, d);
@@ -101,10 +102,13 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   const bool rescue = adaptive && opt_.color_rescue && evidence.ahead != nullptr;
   const bool camo = adaptive && opt_.camouflage_contrast > 0 && evidence.color_deviation != nullptr;
   const bool noise = adaptive && opt_.noise_depth && evidence.nmd_class != nullptr;
+  const bool holes = adaptive && opt_.hole_color && evidence.nmd_class && evidence.hole_votes &&
+                     !evidence.hole_votes->empty() && evidence.hole_vote_frames > 0;
   if (noise) seed_.resize(w, h, d);
   FusionParams p{opt_.fusion, opt_.boundary_dot, opt_.window_radius,
                  opt_.boundary_distance * opt_.boundary_distance, interior ? 1 : 0, rescue ? 1 : 0,
-                 camo ? opt_.camouflage_contrast : 0, opt_.camouflage_radius, noise ? 1 : 0};
+                 camo ? opt_.camouflage_contrast : 0, opt_.camouflage_radius, noise ? 1 : 0,
+                 holes ? evidence.hole_vote_frames / 2 + 1 : 0};  // a majority of the frames
   if (adaptive)
     mask_boundary(mask_depth.view(), boundary_.view(), opt_.boundary_dot, opt_.boundary_kernel, d);
   else
@@ -120,11 +124,12 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
     if (camo) morph(*measured, camo_interior_, opt_.camouflage_interior, false, 1);
   }
   fuse_masks(mask_color.view(), mask_depth.view(), boundary_.view(),
-             noise ? evidence.nmd_class->cview() : ImageView<const std::uint8_t>{},
+             noise || holes ? evidence.nmd_class->cview() : ImageView<const std::uint8_t>{},
              interior ? interior_.cview() : ImageView<const std::uint8_t>{},
              rescue ? evidence.ahead->cview() : ImageView<const std::uint8_t>{},
              camo ? evidence.color_deviation->cview() : ImageView<const std::uint8_t>{},
-             camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{}, mask.view(),
+             camo ? camo_interior_.cview() : ImageView<const std::uint8_t>{},
+             holes ? evidence.hole_votes->cview() : ImageView<const std::uint8_t>{}, mask.view(),
              noise ? seed_.view() : ImageView<std::uint8_t>{}, p, d);
   // With the noise-depth rule the trimap is built from the mask without it (FuseMasks' seed):
   // the rule decides the binary mask, and 99.6 % of the pixels it changes lie in the seed's

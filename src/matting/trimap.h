@@ -47,6 +47,11 @@ struct TrimapOptions {
   // NOTES-foreground.md, "Noise depth": the masks' F +0.0012, the trimaps unchanged, so every
   // matting method's alpha too; bgsub (the binary mask as alpha) MAD 4.52 -> 4.41.
   bool noise_depth = true;
+  // Ours: in the background's own depth holes (depth missing in most learning frames,
+  // BackgroundModel::hole_votes), a pixel whose depth is a noise fill now takes the colour mask,
+  // in the mask and the trimap (mask_impl.h FuseMasks, "hole rule"). Needs the NMD classes and
+  // the hole votes (TrimapEvidence). Measured in NOTES-foreground.md, "Background holes".
+  bool hole_color = true;
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in NOTES-foreground.md): known-background
@@ -77,6 +82,10 @@ struct TrimapEvidence {
   const Image<std::uint8_t>* nmd_class = nullptr;
   // BackgroundModel's colour deviation for the detail band; absent: no detail band.
   const Image<std::uint8_t>* color_deviation = nullptr;
+  // BackgroundModel::hole_votes and hole_vote_frames for the hole rule; absent (or no frames):
+  // the rule is off. A pixel is a background hole when its votes exceed half the frames.
+  const Image<std::uint8_t>* hole_votes = nullptr;
+  int hole_vote_frames = 0;
 };
 
 class TrimapGenerator {

@@ -1,5 +1,6 @@
 // Stage 1: the per-pixel mixtures on every device, against the analytic box scene and against
 // the CPU backend (byte-exact masks and identical mixtures).
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -189,6 +190,46 @@ TEST_P(BackgroundModelTest, MatchesTheCpuBackendExactly) {
     ASSERT_EQ(count_diff(rc, dc.to(Device::CPU)), 0) << "colour mask, frame " << t;
     ASSERT_EQ(count_diff(rd, dd.to(Device::CPU)), 0) << "depth mask, frame " << t;
   }
+}
+
+TEST_P(BackgroundModelTest, CountsDepthHolesInTheLearningFramesOnly) {
+  // 4 learning frames, then 3 online ones. Pixel class pattern per frame t: x % 3 == 0 always
+  // missing (noise), x % 3 == 1 missing in frames t < 2 (shadow), x % 3 == 2 never; the online
+  // frames mark every pixel missing, which must not count.
+  const int w = 9, h = 3;
+  BackgroundModelOptions o;
+  o.learn_frames = 4;
+  o.color_shadow.enabled = false;
+  BackgroundModel m(o);
+  const DepthToDisparity to_disp{580.f * 0.075f * 8.f * 1000.f};
+  Image<Rgb8> c(w, h, Rgb8{90, 90, 90});
+  Image<std::uint16_t> z(w, h, std::uint16_t(2000));
+  const auto dc = on_device(c);
+  const auto dz = on_device(z);
+  Image<std::uint8_t> mc, md;
+  for (int t = 0; t < 7; ++t) {
+    Image<std::uint8_t> nmd(w, h, std::uint8_t(kClassValid));
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (t >= 4 || x % 3 == 0) nmd(x, y) = kClassNoise;
+        else if (x % 3 == 1 && t < 2) nmd(x, y) = kClassShadow;
+      }
+    const auto dn = on_device(nmd);
+    m.process(dc, dz, to_disp, mc, md, &dn);
+    EXPECT_EQ(m.hole_vote_frames(), std::min(t + 1, 4));
+  }
+  const auto votes = m.hole_votes().to(Device::CPU);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ASSERT_EQ(votes(x, y), x % 3 == 0 ? 4 : x % 3 == 1 ? 2 : 0) << x << "," << y;
+  m.reset();
+  EXPECT_EQ(m.hole_vote_frames(), 0);
+  EXPECT_TRUE(m.hole_votes().empty());
+  // The kernel saturates at 255.
+  Image<std::uint8_t> nmd(w, h, std::uint8_t(kClassNoise)), v(w, h, std::uint8_t(250));
+  const auto dn = on_device(nmd);
+  auto dv = on_device(v);
+  for (int i = 0; i < 10; ++i) depth_hole_votes(dn.cview(), dv.view(), device());
+  EXPECT_EQ(dv.to(Device::CPU)(4, 1), 255);
 }
 
 TEST_P(BackgroundModelTest, KernelRejectsAModelOfTheWrongWidth) {

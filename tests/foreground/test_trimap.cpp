@@ -31,6 +31,18 @@ int l1_to(const Image<std::uint8_t>& m, int x, int y, bool v) {
   return best;
 }
 
+// Reference for the adaptive fusion's "near a boundary" given the boundary map: a boundary pixel
+// within the 7x7 window at distance < 5.
+bool near_boundary(const Image<std::uint8_t>& b, int x, int y) {
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const int xx = x + dx, yy = y + dy;
+      if (xx >= 0 && yy >= 0 && xx < b.width() && yy < b.height() && b(xx, yy) && dx * dx + dy * dy < 25)
+        return true;
+    }
+  return false;
+}
+
 // Reference for the adaptive fusion's "near a boundary" on a depth mask that is the rectangle
 // [x0,x1] x [y0,y1]: an outline pixel of it within the 7x7 window at distance < 5.
 bool near_rect_outline(const Image<std::uint8_t>& d, int x0, int y0, int x1, int y1, int x, int y) {
@@ -357,6 +369,61 @@ TEST_P(TrimapTest, NoiseDepthGivesTheNoiseFilledRimToTheDepthMask) {
   }
 }
 
+TEST_P(TrimapTest, HoleRuleGivesTheBackgroundsDepthHolesToTheColourMask) {
+  // An occluder (colour and measured depth: the rectangle x 10-25) beside a hole of the
+  // background's depth (x 26-49, rows 8-35: missing in 9 of 10 learning frames), which stage 2
+  // filled with the occluder's depth (noise class): the depth mask is the rectangle and the hole.
+  // Rows 8-15 of the hole had depth in 5 learning frames only (no majority), and rows 28-35 are
+  // measured now (something in front of the hole). Reference: FuseMasks' rule by brute force.
+  const int W = 64, H = 44;
+  const auto c = rect(W, H, 10, 8, 25, 35);
+  const auto d = rect(W, H, 10, 8, 49, 35);
+  Image<std::uint8_t> nmd(W, H, std::uint8_t(kClassValid)), votes(W, H, std::uint8_t(0));
+  for (int y = 8; y <= 35; ++y)
+    for (int x = 26; x <= 49; ++x) {
+      votes(x, y) = y < 16 ? 5 : 9;
+      if (y < 28) nmd(x, y) = kClassNoise;
+    }
+  const auto dc = on_device(c), dd = on_device(d), dn = on_device(nmd), dv = on_device(votes);
+  for (const bool on : {false, true}) {
+    TrimapOptions o;
+    o.hole_color = on;
+    o.camouflage_contrast = 0;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    gen.process(dc, dd, mask, trimap, {nullptr, &dn, nullptr, &dv, 10});
+    const auto hm = mask.to(Device::CPU), ht = trimap.to(Device::CPU);
+    const auto hb = gen.boundary().to(Device::CPU);  // (the rectangle's outline and its corners' diagonals)
+    int hole_fg = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool cc = c(x, y) != 0, dd_ = d(x, y) != 0, noise = nmd(x, y) == kClassNoise;
+        auto measured = [&](int xx, int yy) { return d(xx, yy) != 0 && nmd(xx, yy) == kClassValid; };
+        const bool interior = x > 0 && y > 0 && x + 1 < W && y + 1 < H && measured(x, y) &&
+                              measured(x - 1, y) && measured(x + 1, y) && measured(x, y - 1) &&
+                              measured(x, y + 1);
+        bool want = near_boundary(hb, x, y) ? (cc && !(noise && !dd_)) || interior : dd_;
+        if (on && votes(x, y) >= 6 && noise) want = cc;  // 6: a majority of 10 frames
+        ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " hole_color " << on;
+        if (x >= 26 && y >= 16 && y < 28) hole_fg += hm(x, y) != 0;
+      }
+    // The hole's noise fill: colour's background with the rule; without it the depth mask's
+    // foreground wherever no depth boundary is near.
+    if (on) EXPECT_EQ(hole_fg, 0);
+    else EXPECT_GT(hole_fg, 24 * 12 / 2);
+    EXPECT_NE(hm(40, 13), 0);              // no majority of missing frames: the depth mask
+    EXPECT_NE(hm(40, 30), 0);              // measured now: the usual rule (here the depth mask)
+    // The trimap follows the mask: the hole's middle is known background with the rule.
+    EXPECT_EQ(ht(40, 20), on ? 0 : 255);
+    EXPECT_EQ(ht(18, 20), 255);            // the occluder stays known foreground
+  }
+  // Without hole votes (or with no frames counted) the rule is off.
+  TrimapGenerator gen{TrimapOptions{}};
+  Image<std::uint8_t> mask, trimap;
+  gen.process(dc, dd, mask, trimap, {nullptr, &dn, nullptr, &dv, 0});
+  EXPECT_NE(mask.to(Device::CPU)(40, 20), 0);
+}
+
 TEST_P(TrimapTest, CamouflageTakesTheDepthRimWhereColourCannotDecide) {
   // Depth: a rectangle; colour: the same rectangle 2 px narrower on each side (the colour mask
   // misses the person's rim). The person's colour deviates from the background model by 10
@@ -634,23 +701,28 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
   for (int y = 0; y < 61; ++y)
     for (int x = 0; x < 83; ++x) dev_img(x, y) = x % 9 == 0 ? 60 : std::uint8_t(rng() % 12);
   const auto dahead = on_device(ahead), dnmd = on_device(nmd), ddev = on_device(dev_img);
+  // Hole votes of 8 learning frames (a background hole where they exceed 4).
+  Image<std::uint8_t> holes(83, 61, Device::CPU);
+  for (std::size_t i = 0; i < c.size(); ++i) holes.data()[i] = std::uint8_t(rng() % 9);
+  const auto dholes = on_device(holes);
   struct Mode {
     Fusion f;
     BoundaryKernel kernel;
     int interior, camouflage;  // camouflage contrast: the deviation's window means straddle 12
-    bool noise_depth;
+    bool noise_depth, hole_color;
   };
-  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1, 45, true},
-                        {Fusion::Union, BoundaryKernel::Symmetric, 1, 45, true},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1, 45, true},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2, 12, false},
-                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0, 0, true},
-                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1, 12, false},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 1, 12, true},
-                        {Fusion::Adaptive, BoundaryKernel::Thin, 0, 45, false}};
-  for (const auto& [f, kernel, interior, camouflage, noise_depth] : modes) {
+  const Mode modes[] = {{Fusion::Intersection, BoundaryKernel::Symmetric, 1, 45, true, true},
+                        {Fusion::Union, BoundaryKernel::Symmetric, 1, 45, true, true},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 1, 45, true, true},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 2, 12, false, true},
+                        {Fusion::Adaptive, BoundaryKernel::Symmetric, 0, 0, true, false},
+                        {Fusion::Adaptive, BoundaryKernel::Thesis, 1, 12, false, false},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 1, 12, true, true},
+                        {Fusion::Adaptive, BoundaryKernel::Thin, 0, 45, false, true}};
+  for (const auto& [f, kernel, interior, camouflage, noise_depth, hole_color] : modes) {
     TrimapOptions o;
     o.noise_depth = noise_depth;
+    o.hole_color = hole_color;
     o.fusion = f;
     o.boundary_kernel = kernel;
     o.depth_interior_radius = interior;
@@ -658,8 +730,8 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     o.camouflage_interior = 1;  // the random depth mask has few pixels 4 px inside
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
-    ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img});
-    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd, &ddev});
+    ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img, &holes, 8});
+    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd, &ddev, &dholes, 8});
     const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
     const auto hb = dev.boundary().to(Device::CPU);
     for (std::size_t i = 0; i < c.size(); ++i) {

@@ -81,6 +81,11 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
   T3D_DISPATCH(device, color_deviation, color, model, deviation, nmixtures);
 }
 
+void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device) {
+  same_size(nmd_class, votes, "depth_hole_votes");
+  T3D_DISPATCH(device, depth_hole_votes, nmd_class, votes);
+}
+
 void nmd_classify_fill(ImageView<const std::uint16_t> prev, ImageView<const std::uint16_t> cur,
                        ImageView<const std::uint16_t> next, ImageView<std::uint16_t> filled,
                        ImageView<std::uint8_t> nmd_class, ImageView<const Gauss1> background,
@@ -126,8 +131,9 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
                 ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> nmd_class,
                 ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<const std::uint8_t> deviation,
-                ImageView<const std::uint8_t> camo_interior, ImageView<std::uint8_t> out,
-                ImageView<std::uint8_t> seed, const FusionParams& p, Device device) {
+                ImageView<const std::uint8_t> camo_interior, ImageView<const std::uint8_t> hole_votes,
+                ImageView<std::uint8_t> out, ImageView<std::uint8_t> seed, const FusionParams& p,
+                Device device) {
   same_size(color, out, "fuse_masks");
   same_size(depth, out, "fuse_masks");
   same_size(boundary, out, "fuse_masks");
@@ -136,12 +142,16 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
     same_size(nmd_class, out, "fuse_masks (nmd class)");
     same_size(seed, out, "fuse_masks (seed)");
   }
+  if (p.mode == Fusion::Adaptive && p.hole_min_votes > 0) {
+    same_size(nmd_class, out, "fuse_masks (nmd class)");
+    same_size(hole_votes, out, "fuse_masks (hole votes)");
+  }
   if (p.mode == Fusion::Adaptive && p.color_rescue) same_size(ahead, out, "fuse_masks (depth ahead)");
   if (p.mode == Fusion::Adaptive && p.camo_contrast > 0) {
     same_size(deviation, out, "fuse_masks (colour deviation)");
     same_size(camo_interior, out, "fuse_masks (camouflage interior)");
   }
-  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, nmd_class, depth_interior, ahead, deviation, camo_interior, out, seed, p);
+  T3D_DISPATCH(device, fuse_masks, color, depth, boundary, nmd_class, depth_interior, ahead, deviation, camo_interior, hole_votes, out, seed, p);
 }
 
 void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,

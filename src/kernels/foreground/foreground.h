@@ -38,6 +38,10 @@ void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gaus
 void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
                      ImageView<std::uint8_t> deviation, int nmixtures, Device device);
 
+// Optional (not in the thesis): votes += 1 (saturating) where nmd_class is not kClassValid, one
+// call per learning frame (DepthHoleVotes; read by fuse_masks' hole rule).
+void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device);
+
 // Stage 2 / 4.3: classify NMD runs (nmd_class) and fill them (filled); then the noise pixels'
 // joint bilateral. prev/next (and their colour) may be empty views (first/last frame);
 // background, the depth mixture of stage 1, may be empty (no background rule).
@@ -55,13 +59,14 @@ void mask_boundary(ImageView<const std::uint8_t> mask, ImageView<std::uint8_t> b
                    BoundaryKernel kernel, Device device);
 // nmd_class is read and seed (the mask without the noise-depth rule) written with p.noise_depth,
 // depth_interior with p.depth_interior, ahead with p.color_rescue, deviation and camo_interior
-// with p.camo_contrast > 0 (else may be empty).
+// with p.camo_contrast > 0, hole_votes (and nmd_class) with p.hole_min_votes > 0 (else may be empty).
 void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_t> depth,
                 ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> nmd_class,
                 ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<const std::uint8_t> deviation,
-                ImageView<const std::uint8_t> camo_interior, ImageView<std::uint8_t> out,
-                ImageView<std::uint8_t> seed, const FusionParams& p, Device device);
+                ImageView<const std::uint8_t> camo_interior, ImageView<const std::uint8_t> hole_votes,
+                ImageView<std::uint8_t> out, ImageView<std::uint8_t> seed, const FusionParams& p,
+                Device device);
 // out = 255 where mask is foreground and nmd_class is kClassValid (measured depth), else 0.
 void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
                    ImageView<std::uint8_t> out, Device device);
@@ -92,6 +97,7 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                         const DepthAheadParams&, DepthToDisparity);                            \
   void color_deviation(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<std::uint8_t>, \
                        int);                                                                   \
+  void depth_hole_votes(ImageView<const std::uint8_t>, ImageView<std::uint8_t>);               \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
                          ImageView<std::uint8_t>, ImageView<const Gauss1>, const ShadowParams&); \
@@ -103,7 +109,8 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
                   ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,                \
-                  ImageView<std::uint8_t>, ImageView<std::uint8_t>, const FusionParams&);      \
+                  ImageView<const std::uint8_t>, ImageView<std::uint8_t>, ImageView<std::uint8_t>, \
+                  const FusionParams&);                                                        \
   void measured_mask(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,             \
                      ImageView<std::uint8_t>);                                                 \
   void morph_diamond(ImageView<const std::uint8_t>, ImageView<std::uint8_t>, int, bool);       \

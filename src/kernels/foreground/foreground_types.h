@@ -140,6 +140,9 @@ struct FusionParams {
   int camo_contrast;
   int camo_radius;      // window (2r+1)^2 of the camouflage test (7 -> 15x15)
   int noise_depth;      // 1: near a depth boundary, colour pixels with noise-filled depth take depth
+  // > 0: in the background's own depth holes (hole votes >= this), pixels with noise-filled depth
+  // take the colour mask, in the mask and its seed (0 = off).
+  int hole_min_votes;
 };
 
 }  // namespace t3d

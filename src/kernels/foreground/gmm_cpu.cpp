@@ -35,5 +35,9 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
                        kernels::ColorDeviation{color, model, deviation, nmixtures});
 }
 
+void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes) {
+  parallel_for_2d_cpu(votes.width, votes.height, kernels::DepthHoleVotes{nmd_class, votes});
+}
+
 }  // namespace cpu
 }  // namespace t3d

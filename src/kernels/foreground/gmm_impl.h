@@ -274,5 +274,18 @@ struct DepthAheadMask {
   }
 };
 
+// Background depth holes (ours, for the adaptive fusion's hole rule, FuseMasks): one vote per
+// learning frame in which the pixel's depth was missing (nmd class not valid), saturating at
+// 255. A pixel missing in most learning frames is a hole of the background itself (a window, a
+// black or specular surface, the image border's dropouts). Loop range: every pixel; no neighbours.
+struct DepthHoleVotes {
+  ImageView<const std::uint8_t> nmd_class;
+  ImageView<std::uint8_t> votes;
+
+  T3D_HD void operator()(int x, int y) const {
+    if (nmd_class(x, y) != kClassValid && votes(x, y) < 255) votes(x, y) = std::uint8_t(votes(x, y) + 1);
+  }
+};
+
 }  // namespace kernels
 }  // namespace t3d

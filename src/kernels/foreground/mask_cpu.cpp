@@ -13,10 +13,10 @@ void fuse_masks(ImageView<const std::uint8_t> color, ImageView<const std::uint8_
                 ImageView<const std::uint8_t> boundary, ImageView<const std::uint8_t> nmd_class,
                 ImageView<const std::uint8_t> depth_interior,
                 ImageView<const std::uint8_t> ahead, ImageView<const std::uint8_t> deviation,
-                ImageView<const std::uint8_t> camo_interior, ImageView<std::uint8_t> out,
-                ImageView<std::uint8_t> seed, const FusionParams& p) {
+                ImageView<const std::uint8_t> camo_interior, ImageView<const std::uint8_t> hole_votes,
+                ImageView<std::uint8_t> out, ImageView<std::uint8_t> seed, const FusionParams& p) {
   parallel_for_2d_cpu(out.width, out.height,
-                       kernels::FuseMasks{color, depth, boundary, nmd_class, depth_interior, ahead, deviation, camo_interior, out, seed, p});
+                       kernels::FuseMasks{color, depth, boundary, nmd_class, depth_interior, ahead, deviation, camo_interior, hole_votes, out, seed, p});
 }
 void measured_mask(ImageView<const std::uint8_t> mask, ImageView<const std::uint8_t> nmd_class,
                    ImageView<std::uint8_t> out) {

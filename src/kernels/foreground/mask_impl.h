@@ -94,12 +94,21 @@ struct MaskBoundary {
 //    a blended rim pixel deviates from the background well below alpha 0.5. `seed` gets the mask
 //    without this rule, and the trimap is built from it: the rule decides the binary mask, not
 //    the trimap (the pixels it takes lie in the seed's unknown band almost always).
+//  - hole rule (p.hole_min_votes > 0): a pixel whose depth was missing in at least hole_min_votes
+//    learning frames (DepthHoleVotes: a hole of the background itself) and is a noise fill now
+//    takes the colour mask, near a boundary or not, in the mask and the seed. The fill there is the
+//    joint bilateral's extrapolation of the nearest valid depth across the hole, an occluder's as
+//    soon as one stands beside it, so the depth mask would grow the occluder over the whole hole
+//    (composite-gt01: a 60x67 px hole of the real background at the image border); the colour
+//    mask is the only measurement there. Noise fills only: shadow fills take the background's
+//    depth, and measured depth (an occluder in front of the hole) keeps the usual rule.
 struct FuseMasks {
   ImageView<const std::uint8_t> color, depth, boundary;
   ImageView<const std::uint8_t> nmd_class;       // read with p.noise_depth
   ImageView<const std::uint8_t> depth_interior;  // read with p.depth_interior
   ImageView<const std::uint8_t> ahead;           // read with p.color_rescue
   ImageView<const std::uint8_t> deviation, camo_interior;  // read with p.camo_contrast > 0
+  ImageView<const std::uint8_t> hole_votes;      // read with p.hole_min_votes > 0
   ImageView<std::uint8_t> out;
   ImageView<std::uint8_t> seed;                  // written with p.noise_depth
   FusionParams p;
@@ -150,6 +159,8 @@ struct FuseMasks {
       } else {
         v = v_seed = d || (p.color_rescue && c && ahead(x, y) != 0);
       }
+      if (p.hole_min_votes > 0 && hole_votes(x, y) >= p.hole_min_votes && nmd_class(x, y) == kClassNoise)
+        v = v_seed = c;
       if (p.noise_depth) seed(x, y) = v_seed ? 255 : 0;
     }
     out(x, y) = v ? 255 : 0;
