@@ -31,6 +31,14 @@ int l1_to(const Image<std::uint8_t>& m, int x, int y, bool v) {
   return best;
 }
 
+// Reference for the depth interior (radius 1): (x, y) and its 3x3-cross neighbours are depth-mask
+// pixels with measured depth; pixels on the image border are left out (the masks here stay off it).
+bool measured_interior(const Image<std::uint8_t>& d, const Image<std::uint8_t>& nmd, int x, int y) {
+  auto measured = [&](int xx, int yy) { return d(xx, yy) != 0 && nmd(xx, yy) == kClassValid; };
+  return x > 0 && y > 0 && x + 1 < d.width() && y + 1 < d.height() && measured(x, y) &&
+         measured(x - 1, y) && measured(x + 1, y) && measured(x, y - 1) && measured(x, y + 1);
+}
+
 // Reference for the adaptive fusion's "near a boundary" given the boundary map: a boundary pixel
 // within the 7x7 window at distance < 5.
 bool near_boundary(const Image<std::uint8_t>& b, int x, int y) {
@@ -340,10 +348,7 @@ TEST_P(TrimapTest, NoiseDepthGivesTheNoiseFilledRimToTheDepthMask) {
       for (int x = 0; x < W; ++x) {
         const bool cc = c2(x, y) != 0, dd = d(x, y) != 0;
         const bool noise = nmd(x, y) == kClassNoise;
-        auto measured = [&](int xx, int yy) { return d(xx, yy) != 0 && nmd(xx, yy) == kClassValid; };
-        const bool interior = x > 0 && y > 0 && x + 1 < W && y + 1 < H && measured(x, y) &&
-                              measured(x - 1, y) && measured(x + 1, y) && measured(x, y - 1) &&
-                              measured(x, y + 1);
+        const bool interior = measured_interior(d, nmd, x, y);
         const bool want = near_rect_outline(d, 12, 10, 40, 34, x, y)
                               ? (cc && !(on && noise && !dd)) || interior
                               : dd;
@@ -398,10 +403,7 @@ TEST_P(TrimapTest, HoleRuleGivesTheBackgroundsDepthHolesToTheColourMask) {
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         const bool cc = c(x, y) != 0, dd_ = d(x, y) != 0, noise = nmd(x, y) == kClassNoise;
-        auto measured = [&](int xx, int yy) { return d(xx, yy) != 0 && nmd(xx, yy) == kClassValid; };
-        const bool interior = x > 0 && y > 0 && x + 1 < W && y + 1 < H && measured(x, y) &&
-                              measured(x - 1, y) && measured(x + 1, y) && measured(x, y - 1) &&
-                              measured(x, y + 1);
+        const bool interior = measured_interior(d, nmd, x, y);
         bool want = near_boundary(hb, x, y) ? (cc && !(noise && !dd_)) || interior : dd_;
         if (on && votes(x, y) >= 6 && noise) want = cc;  // 6: a majority of 10 frames
         ASSERT_EQ(hm(x, y) != 0, want) << x << "," << y << " hole_color " << on;
