@@ -49,11 +49,16 @@ def gap_cores(dev, known_fg, cap, ratio):
 
 
 def main():
+    if len(sys.argv) < 5:
+        sys.exit(__doc__)
     seq, with_gaps, without, learn = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
     caps = [int(x) for x in sys.argv[5].split(',')] if len(sys.argv) > 5 else [8, 16, 32]
     ratios = [int(x) for x in sys.argv[6].split(',')] if len(sys.argv) > 6 else [50, 25]
     variants = [('rule as built', 255, 10**6)] + [(f'cap {t} levels', t, 10**6) for t in caps] + \
                [(f'ratio {r} %', 255, r) for r in ratios]
+    for folder in (f'{seq}/color', f'{seq}/gt/alpha', f'{with_gaps}/trimap', f'{without}/trimap'):
+        if not glob.glob(f'{folder}/*.png'):
+            sys.exit(f'gap_rule_study: {folder}: no PNG frames (see the usage above)')
     background = cv2.imread(f'{seq}/color/000000.png').astype(int)
     diamond = cv2.getStructuringElement(cv2.MORPH_CROSS, (5, 5))
     diamond[1, 1] = diamond[1, 3] = diamond[3, 1] = diamond[3, 3] = 1
