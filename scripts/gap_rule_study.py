@@ -58,7 +58,7 @@ def main():
                [(f'ratio {r} %', 255, r) for r in ratios]
     for folder in (f'{seq}/color', f'{seq}/gt/alpha', f'{with_gaps}/trimap', f'{without}/trimap'):
         if not glob.glob(f'{folder}/*.png'):
-            sys.exit(f'gap_rule_study: {folder}: no PNG frames (see the usage above)')
+            sys.exit(f'gap_rule_study: {folder}: no PNG frames (run without arguments for the usage)')
     background = cv2.imread(f'{seq}/color/000000.png').astype(int)
     diamond = cv2.getStructuringElement(cv2.MORPH_CROSS, (5, 5))
     diamond[1, 1] = diamond[1, 3] = diamond[3, 1] = diamond[3, 3] = 1
