@@ -49,6 +49,10 @@ def main():
         centre = {f['frame']: f['centre_px'] for f in meta['frames']}
     except (ValueError, OSError, KeyError) as e:
         sys.exit(f'composite_rigid_floor.py: {e}')
+    for w in windows:  # FIRST-LAST, both frames of SEQ
+        if len(w) != 2 or w[0] >= w[1] or w[0] not in centre or w[1] not in centre:
+            sys.exit(f'composite_rigid_floor.py: window {"-".join(map(str, w))} is not FIRST-LAST '
+                     f'with FIRST < LAST inside {seq}\'s {len(centre)} frames')
     gt = lambda f: read_alpha(f'{seq}/gt/alpha/{f:06d}.png')
     for out in outs:
         sums = dict(actual=0.0, rigid=0.0, residual=0.0, gt_check=0.0)
