@@ -8,6 +8,7 @@
 #include "core/image.h"
 #include "matting/closed_form.h"
 #include "matting/colour_denoiser.h"
+#include "matting/still_alpha.h"
 #include "matting/temporal_matting.h"
 
 namespace {
@@ -102,6 +103,24 @@ void colour_denoise(benchmark::State& state, Device d) {
   }
 }
 
+// The still alpha after the solve (temporal:alpha_frames=8) of one frame, device-resident: the
+// cost the option adds behind the matting (its own colour run, then the 3x3 test and the mean).
+void still_alpha(benchmark::State& state, Device d) {
+  const Scene h = make_scene();
+  Image<Rgb8> c[3];
+  Image<std::uint8_t> t[3];
+  for (int i = 0; i < 3; ++i) c[i] = h.color[i].to(d), t[i] = h.trimap[i].to(d);
+  Image<float> alpha(c[0].width(), c[0].height(), d);
+  alpha.set_zero();
+  StillAlpha still(8, 6);
+  int k = 0;
+  for (auto _ : state) {
+    still.apply(c[k % 3], t[k % 3].cview(), alpha, d);
+    ++k;
+    synchronize(d);
+  }
+}
+
 void closed_form_global(benchmark::State& state) {
   const Scene h = make_scene();
   for (auto _ : state) benchmark::DoNotOptimize(closed_form_matte(h.color[1], h.trimap[1]));
@@ -116,6 +135,7 @@ T3D_BENCH_REGISTER(matting)() {
   });
   bench::register_on_devices("matting/temporal_640x480", [](benchmark::State& s, Device d) { temporal(s, d); });
   bench::register_on_devices("matting/colour_denoise_640x480", colour_denoise);
+  bench::register_on_devices("matting/still_alpha_640x480", still_alpha);
   if (cuda_available())
     benchmark::RegisterBenchmark("matting/temporal_cg_launch_640x480/cuda",
                                  [](benchmark::State& s) { temporal(s, Device::CUDA, bench::cg_launch(s)); })

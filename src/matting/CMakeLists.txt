@@ -7,7 +7,7 @@ target_link_libraries(tele3d_matting PUBLIC tele3d_kernels tele3d_core)
 # Closed-form and temporal matting (thesis 4.5), trimap partitioning ("matting" helper).
 target_sources(tele3d_matting PRIVATE trimap_blocks.cpp trimap_blocks_plan.cpp closed_form.cpp
   closed_form_laplacian.cpp closed_form_foreground.cpp temporal_matting.cpp online_matting.cpp
-  colour_denoiser.cpp
+  colour_denoiser.cpp still_alpha.cpp
   method_spec.cpp)
 # Long-run (soak) measurement shared by `tele3d bench soak` and the GPU soak binary.
 target_sources(tele3d_matting PRIVATE soak.cpp)

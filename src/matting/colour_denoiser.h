@@ -19,6 +19,8 @@ class ColourDenoiser {
   Image<Rgb8> apply(const Image<Rgb8>& color, Device device);
   // Starts a new sequence: the next frame is its own mean.
   void reset() { count_ = Image<std::uint8_t>(); }
+  // Frames in each pixel's mean after the last apply(): 1 where it restarted (moved) there.
+  const Image<std::uint8_t>& count() const { return count_; }
 
  private:
   int max_frames_, levels_;

@@ -38,6 +38,8 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: denoise_frames must be in [0, 255]");
   if (o.denoise_levels < 1 || o.denoise_levels > 255)
     throw UsageError("temporal matting: denoise_levels must be in [1, 255]");
+  if (o.alpha_frames < 0 || o.alpha_frames > 255)
+    throw UsageError("temporal matting: alpha_frames must be in [0, 255]");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
@@ -62,6 +64,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "passes") o.passes = m.whole();
     else if (k == "denoise_frames") o.denoise_frames = m.whole();
     else if (k == "denoise_levels") o.denoise_levels = m.whole();
+    else if (k == "alpha_frames") o.alpha_frames = m.whole();
     else if (k == "solver" && (m.text == "global" || m.text == "blocks"))
       o.partition = m.text == "global" ? global_partition() : PartitionOptions{};
     else if (k == "solver")
@@ -73,7 +76,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
                        "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes, "
-                       "denoise_frames, denoise_levels, solver, block_width, block_height, max_unknowns)");
+                       "denoise_frames, denoise_levels, alpha_frames, solver, block_width, block_height, max_unknowns)");
   });
   validate(o);
   return o;
@@ -91,7 +94,7 @@ PlanOptions plan_options(const TemporalMattingOptions& opt, Device device) {
 
 TemporalMatting::TemporalMatting(const TemporalMattingOptions& opt)
     : opt_(opt), solver_(std::make_unique<BlockMattingSolver>()),
-      denoiser_(opt.denoise_frames, opt.denoise_levels) {
+      denoiser_(opt.denoise_frames, opt.denoise_levels), still_alpha_(opt.alpha_frames, opt.denoise_levels) {
   validate(opt_);
 }
 
@@ -106,6 +109,7 @@ void TemporalMatting::reset() {
   plan_ = {};
   last_alpha_ = {};
   denoiser_.reset();
+  still_alpha_.reset();
 }
 
 Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFrame& cur,
@@ -196,7 +200,14 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
   trimap_alpha(cur.trimap->device() == device ? cur.trimap->cview() : tri_d[1].cview(), alpha.view(), device);
   solver_->solve(plan_, f, sp, alpha.view(), device);
   synchronize(device);
-  if (opt_.previous_alpha_weight > 0 || opt_.warm_start) last_alpha_ = alpha.clone();
+  if (opt_.previous_alpha_weight > 0 || opt_.warm_start) last_alpha_ = alpha.clone();  // the solve's own
+  if (opt_.alpha_frames > 0) {
+    if (!prev_in.color) still_alpha_.reset();  // a new sequence
+    const Image<Rgb8>& colour = cur.color->device() == device ? *cur.color : col_d[1];
+    still_alpha_.apply(colour, cur.trimap->device() == device ? cur.trimap->cview() : tri_d[1].cview(), alpha,
+                       device);
+    synchronize(device);
+  }
   return alpha;
 }
 

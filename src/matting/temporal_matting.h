@@ -58,6 +58,7 @@
 #include "core/memory.h"
 #include "kernels/matting/block_matting.h"
 #include "matting/colour_denoiser.h"
+#include "matting/still_alpha.h"
 #include "matting/trimap_blocks_plan.h"
 #include "matting/trimap_blocks.h"
 
@@ -118,6 +119,12 @@ struct TemporalMattingOptions {
   // (src/matting/NOTES-matting.md, "Temporal colour denoising").
   int denoise_frames = 8;
   int denoise_levels = 6;
+  // The mean of a still pixel's solved alpha over up to alpha_frames frames [0, 255], 0 = off
+  // (ours, beyond the thesis; still_alpha.h): an unknown pixel none of whose 3x3 window's colour
+  // moved (by denoise_levels, the test above) keeps the running mean of its alpha; one that is
+  // known, enters the band or sees its window move restarts. Measured in
+  // src/matting/NOTES-matting.md ("Still alpha").
+  int alpha_frames = 8;
 };
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
@@ -155,8 +162,8 @@ class TemporalMatting {
   Image<Rgb8> input_colour(const Image<Rgb8>& color, Device device);
 
   // Forgets the previous frame's alpha (used by previous_alpha_weight and warm_start: process()
-  // must then be called in sequence order; a call without `prev` starts a new sequence) and the
-  // denoiser's means.
+  // must then be called in sequence order; a call without `prev` starts a new sequence), the
+  // denoiser's means and the still alpha's runs.
   void reset();
 
   const BlockSolveStats& stats() const { return solver_->stats(); }
@@ -173,6 +180,7 @@ class TemporalMatting {
   PinnedHostBuffer trimap_host_;  // CUDA: the current frame's trimap, downloaded for the host plan
   Image<float> last_alpha_;  // the previous call's result (on its device)
   ColourDenoiser denoiser_;
+  StillAlpha still_alpha_;
   double plan_ms_ = 0;
 };
 

@@ -11,6 +11,7 @@
 #include "device_test.h"
 #include "matting/colour_denoiser.h"
 #include "matting/temporal_matting.h"
+#include "static_disk_flicker.h"
 #include "synthetic_matte.h"
 
 using namespace t3d;
@@ -130,72 +131,23 @@ TEST_P(ColourDenoise, MatchesTheCpuBackendExactly) {
   }
 }
 
-// A static soft disk whose foreground and background carry a fixed texture (+-24 levels per
-// channel, so the colour lines of the 3x3 windows do not hold and colour noise shows up in
-// alpha), with independent per-channel noise (sigma 3) in every frame: the thesis' method
-// flickers with the noise, on the denoised input (a 12-level window) much less, and its
-// unknown-band MAD does not rise.
+// The static textured soft disk with noise sigma 3 per frame (static_disk_flicker.h): the
+// thesis' method flickers with the noise, on the denoised input (a 12-level window) much less,
+// and its unknown-band MAD does not rise. The still alpha is off in both, so that the denoising
+// is measured alone.
 TEST_P(ColourDenoise, LowersTemporalMattingsFlickerOnAStaticNoisyScene) {
-  const int n = 8, w = 96, h = 72;
-  const test::SyntheticMatte s = test::soft_disk(w, h, 22.f, 4.f, 4.f);
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<int> texture(-24, 24);
-  std::normal_distribution<double> noise(0, 3.0);
-  std::vector<int> tex(s.color.size() * 3);
-  for (int& v : tex) v = texture(rng);
   TemporalMattingOptions with;
   with.denoise_frames = 8;
   with.denoise_levels = 12;
-  TemporalMattingOptions without;
+  with.alpha_frames = 0;
+  TemporalMattingOptions without = with;
   without.denoise_frames = 0;
-  TemporalMatting plain_tm(without), denoised_tm(with);
-  std::vector<Image<Rgb8>> raw, den;
-  std::vector<Image<std::uint8_t>> t;
-  for (int f = 0; f < n; ++f) {
-    Image<Rgb8> c(w, h);
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      const Rgb8 b = s.color.data()[k];
-      const int base[3] = {b.r, b.g, b.b};
-      std::uint8_t o[3];
-      for (int ch = 0; ch < 3; ++ch)
-        o[ch] = std::uint8_t(std::lround(std::fmin(255, std::fmax(0, base[ch] + tex[k * 3 + ch] + noise(rng)))));
-      c.data()[k] = {o[0], o[1], o[2]};
-    }
-    raw.push_back(on_device(c));
-    den.push_back(denoised_tm.input_colour(c, device()));
-    t.push_back(on_device(s.trimap));
-  }
-  auto run = [&](TemporalMatting& tm, const std::vector<Image<Rgb8>>& c) {
-    std::vector<Image<float>> a;
-    for (int i = 0; i < n; ++i) {
-      const MatteFrame prev = i > 0 ? MatteFrame{&c[i - 1], &t[i - 1]} : MatteFrame{};
-      const MatteFrame next = i + 1 < n ? MatteFrame{&c[i + 1], &t[i + 1]} : MatteFrame{};
-      a.push_back(tm.process(prev, {&c[i], &t[i]}, next, device()).to(Device::CPU));
-    }
-    return a;
-  };
-  const auto a_raw = run(plain_tm, raw), a_den = run(denoised_tm, den);
-  // Frames 4..7 (the means hold 4 or more frames): dtSSD and unknown-band MAD.
-  auto measures = [&](const std::vector<Image<float>>& a, double& dt, double& mad) {
-    dt = mad = 0;
-    int cnt = 0;
-    for (int i = 4; i < n; ++i) {
-      double sq = 0;
-      for (std::size_t k = 0; k < a[i].size(); ++k) {
-        const double d = a[i].data()[k] - a[i - 1].data()[k];
-        sq += d * d;
-        if (s.trimap.data()[k] == 128) mad += std::abs(a[i].data()[k] - s.alpha.data()[k]), ++cnt;
-      }
-      dt += std::sqrt(sq / a[i].size()) * 100 / (n - 4);
-    }
-    mad /= cnt;
-  };
-  double dt_raw, mad_raw, dt_den, mad_den;
-  measures(a_raw, dt_raw, mad_raw);
-  measures(a_den, dt_den, mad_den);
-  std::printf("frames 4-7: dtSSD raw %.4f denoised %.4f; MAD %.5f %.5f\n", dt_raw, dt_den, mad_raw, mad_den);
-  EXPECT_LT(dt_den, 0.6 * dt_raw);
-  EXPECT_LE(mad_den, mad_raw * 1.05 + 1e-5);
+  const test::FlickerMeasures raw = test::static_disk_flicker(without, 3.0, device());
+  const test::FlickerMeasures den = test::static_disk_flicker(with, 3.0, device());
+  std::printf("frames 4-7: dtSSD raw %.4f denoised %.4f; MAD %.5f %.5f\n", raw.dtssd, den.dtssd, raw.band_mad,
+              den.band_mad);
+  EXPECT_LT(den.dtssd, 0.6 * raw.dtssd);
+  EXPECT_LE(den.band_mad, raw.band_mad * 1.05 + 1e-5);
 }
 
 T3D_INSTANTIATE_DEVICE_TEST(ColourDenoise);

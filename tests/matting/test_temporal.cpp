@@ -59,9 +59,11 @@ TEST_P(Temporal, LowerFlickerThanPerFrameClosedForm) {
   }
   TemporalMattingOptions pulled;  // the pull towards the previous alpha (off by default)
   pulled.previous_alpha_weight = 3;
+  pulled.alpha_frames = 0;        // the pull measured alone (no still alpha after the solve)
   TemporalMatting tm(pulled);
   TemporalMattingOptions thesis_only;
   thesis_only.previous_alpha_weight = 0;
+  thesis_only.alpha_frames = 0;
   TemporalMatting tm0(thesis_only);
   ClosedFormOptions cf;
   cf.solver = ClosedFormSolver::Blocks;

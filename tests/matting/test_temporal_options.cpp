@@ -34,6 +34,9 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(dn.denoise_frames, 8);
   EXPECT_EQ(dn.denoise_levels, 9);
   EXPECT_EQ(dn.max_margin, d.max_margin);
+  EXPECT_EQ(d.alpha_frames, 8);  // the still alpha, on by default
+  EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=0").alpha_frames, 0);
+  EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=3").denoise_frames, d.denoise_frames);
   // The partition (thesis 4.5.2) of the ablations: one block over the whole image, for example.
   const TemporalMattingOptions p =
       parse_temporal_options("temporal:block_width=640:block_height=480:max_unknowns=1000000");
@@ -62,7 +65,8 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
                            "temporal:margin=8:max_margin=6", "temporal:max_margin=8.5", "temporal:band_union=0.5",
                            "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact",
                            "temporal:denoise_frames=-1", "temporal:denoise_frames=256",
-                           "temporal:denoise_levels=0", "temporal:denoise_frames=2.5"})
+                           "temporal:denoise_levels=0", "temporal:denoise_frames=2.5", "temporal:alpha_frames=-1",
+                           "temporal:alpha_frames=256"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
 

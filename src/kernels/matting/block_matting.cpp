@@ -31,6 +31,14 @@ void colour_denoise(const kernels::matting::ColourDenoise& k, Device device) {
   T3D_DISPATCH(device, colour_denoise, k);
 }
 
+void still_alpha_mean(const kernels::matting::StillAlphaMean& k, Device device) {
+  require_same_size(k.alpha, k.colour_count, "still_alpha_mean");
+  require_same_size(k.alpha, k.trimap, "still_alpha_mean");
+  require_same_size(k.alpha, k.mean, "still_alpha_mean");
+  require_same_size(k.alpha, k.count, "still_alpha_mean");
+  T3D_DISPATCH(device, still_alpha_mean, k);
+}
+
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device) {
   if (trimap.width != alpha.width || trimap.height != alpha.height)
     throw std::invalid_argument("trimap_alpha: trimap and alpha sizes differ");

@@ -112,6 +112,10 @@ void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out, Device device);
 // count, writes out (all W x H but mean; std::invalid_argument otherwise).
 void colour_denoise(const kernels::matting::ColourDenoise& k, Device device);
 
+// One frame of StillAlphaMean (matting_impl.h) on `device`: updates alpha, mean and count in
+// place (all W x H; std::invalid_argument otherwise).
+void still_alpha_mean(const kernels::matting::StillAlphaMean& k, Device device);
+
 // alpha = 1 where trimap is 255, else 0, on `device` (same size).
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha, Device device);
 
@@ -127,6 +131,7 @@ void fill_mk_table(kernels::matting::SolveParams& params, double sigma);
 namespace cpu {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
 void colour_denoise(const kernels::matting::ColourDenoise& k);
+void still_alpha_mean(const kernels::matting::StillAlphaMean& k);
 void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
@@ -139,6 +144,7 @@ void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,
 namespace cuda {
 void feature_blur(ImageView<const Rgb8> in, ImageView<Rgb8> out);
 void colour_denoise(const kernels::matting::ColourDenoise& k);
+void still_alpha_mean(const kernels::matting::StillAlphaMean& k);
 void band_union(const kernels::matting::BandUnion& k);
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha);
 void solve_blocks(const BlockPlan& plan, const kernels::matting::Frames& frames,

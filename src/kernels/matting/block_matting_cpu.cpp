@@ -26,6 +26,8 @@ void band_union(const BandUnion& k) { parallel_for_2d_cpu(k.out.width, k.out.hei
 
 void colour_denoise(const ColourDenoise& k) { parallel_for_2d_cpu(k.out.width, k.out.height, k); }
 
+void still_alpha_mean(const StillAlphaMean& k) { parallel_for_2d_cpu(k.alpha.width, k.alpha.height, k); }
+
 void trimap_alpha(ImageView<const std::uint8_t> trimap, ImageView<float> alpha) {
   parallel_for_2d_cpu(alpha.width, alpha.height, TrimapAlpha{trimap, alpha});
 }

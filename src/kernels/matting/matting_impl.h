@@ -610,6 +610,39 @@ struct ColourDenoise {
   }
 };
 
+// The mean of a still pixel's solved alpha over time (ours; TemporalMattingOptions::
+// alpha_frames), after the solve. Per pixel, the running mean of the alpha of the frames in which
+// it stayed unknown and no colour of its 3x3 window moved (`colour_count` > 1: a ColourDenoise run
+// over the matting's colour that did not restart this frame), at most max_frames of them. Where
+// the scene did not change, its alpha did not either, so what the solve changes there is noise;
+// a pixel that is known, enters the band or sees its window move restarts from its own alpha, so
+// moving edges lag nothing. Float, no fused multiply-add: both backends agree exactly.
+struct StillAlphaMean {
+  ImageView<const std::uint8_t> colour_count;  // the colour run's frames after this frame
+  ImageView<const std::uint8_t> trimap;
+  ImageView<float> alpha;       // in: the solved alpha; out: the run's mean
+  ImageView<float> mean;        // the alpha run's mean
+  ImageView<std::uint8_t> count;  // frames in the alpha run; 0: none (known, or no frame yet)
+  int max_frames;
+  T3D_HD void operator()(int x, int y) const {
+    const bool unknown = is_unknown(trimap(x, y));
+    int n = count(x, y);
+    bool still = unknown && n > 0;
+    for (int dy = -1; dy <= 1 && still; ++dy)
+      for (int dx = -1; dx <= 1 && still; ++dx) {
+        const int xx = x + dx < 0 ? 0 : x + dx >= alpha.width ? alpha.width - 1 : x + dx;
+        const int yy = y + dy < 0 ? 0 : y + dy >= alpha.height ? alpha.height - 1 : y + dy;
+        still = colour_count(xx, yy) > 1;
+      }
+    const float a = alpha(x, y);
+    n = still ? (n < max_frames ? n + 1 : max_frames) : (unknown ? 1 : 0);
+    const float m = still ? mean(x, y) + (a - mean(x, y)) / float(n) : a;
+    mean(x, y) = m;
+    count(x, y) = std::uint8_t(n);
+    alpha(x, y) = m;
+  }
+};
+
 // out = own, with 128 where own is known but one of the `count` (0..2) others is unknown: the
 // union of the unknown bands, known labels kept outside it (temporal matting's band_union).
 struct BandUnion {
