@@ -38,7 +38,9 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
       options.methods.empty() ? matte_method_names() : options.methods;
   std::vector<std::unique_ptr<MatteMethod>> methods;
   for (const auto& n : names) methods.push_back(make_matte_method(n, options.foreground.device));
-  matting::ForegroundPipeline pipeline(info, options.foreground);
+  matting::ForegroundOptions fo = options.foreground;
+  for (const auto& n : names) fo.plate_likeness |= matte_method_uses_plate(n);
+  matting::ForegroundPipeline pipeline(info, fo);
   const int bg = pipeline.background_frames();
   if (frames <= bg)
     throw InputError(info.path, "has " + std::to_string(frames) + " frames, not more than its " +

@@ -73,7 +73,8 @@ class Temporal : public MatteMethod {
       ms_ += ms_since(t0);
       return out;
     }
-    buf_.push_back({tm_.input_colour(raw.color, device_), r.trimap.to(device_), r.index});
+    buf_.push_back({tm_.input_colour(raw.color, device_), r.trimap.to(device_), r.plate_likeness.to(device_),
+                    r.index});
     std::vector<MatteOutput> out;
     // Solve the middle frame once its next frame is here (the first frame: once frame 1 is).
     if (buf_.size() == 2 && !started_) out.push_back(solve(nullptr, &buf_[0], &buf_[1]));
@@ -95,13 +96,14 @@ class Temporal : public MatteMethod {
   struct Item {
     Image<Rgb8> color;
     Image<std::uint8_t> trimap;
+    Image<std::uint8_t> plate;  // empty without the plate prior
     int index;
   };
   MatteOutput solve(const Item* p, const Item* c, const Item* n) {
     started_ = true;
     const MatteFrame mp = p ? MatteFrame{&p->color, &p->trimap} : MatteFrame{};
     const MatteFrame mn = n ? MatteFrame{&n->color, &n->trimap} : MatteFrame{};
-    return {c->index, tm_.process(mp, {&c->color, &c->trimap}, mn, device_).to(Device::CPU)};
+    return {c->index, tm_.process(mp, {&c->color, &c->trimap, &c->plate}, mn, device_).to(Device::CPU)};
   }
   std::vector<MatteOutput> flush_inner() {
     std::vector<MatteOutput> out;
@@ -154,6 +156,10 @@ class InfoFlow : public MatteMethod {
 const std::vector<std::string>& matte_method_names() {
   static const std::vector<std::string> n{"temporal", "closed-form", "bgsub", "freecam", "info-flow"};
   return n;
+}
+
+bool matte_method_uses_plate(const std::string& name) {
+  return (name == "temporal" || name.rfind("temporal:", 0) == 0) && parse_temporal_options(name).plate_weight > 0;
 }
 
 std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device device) {

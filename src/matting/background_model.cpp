@@ -157,4 +157,19 @@ void BackgroundModel::process(const Image<Rgb8>& color, const Image<std::uint16_
   ++frames_;
 }
 
+void BackgroundModel::plate_likeness(const Image<Rgb8>& color, const Image<std::uint8_t>* ahead,
+                                     Image<std::uint8_t>& likeness) const {
+  if (color_model_.empty() || color_model_.device() != color.device() ||
+      color_model_.height() != color.height())
+    throw std::invalid_argument("BackgroundModel::plate_likeness: no model of this frame's size yet");
+  if (ahead && ahead->device() != color.device())
+    throw std::invalid_argument("BackgroundModel::plate_likeness: ahead mask on another device");
+  likeness.resize(color.width(), color.height(), color.device());
+  // |mu| < 16 levels per channel: too dark to tell (as the colour shadow test).
+  const PlateParams p{opt_.color.nmixtures, 0.05f, 1.05f, 0.08f * 0.08f, 16.f * 16.f * 3.f};
+  t3d::plate_likeness(color.view(), color_model_.cview(),
+                      ahead ? ahead->cview() : ImageView<const std::uint8_t>{}, likeness.view(), p,
+                      color.device());
+}
+
 }  // namespace t3d::matting

@@ -84,6 +84,14 @@ class BackgroundModel : public FrameStage {
                Image<std::uint8_t>* mask_ahead = nullptr,
                Image<std::uint8_t>* color_deviation = nullptr,
                const Image<std::uint8_t>* hold = nullptr);
+  // Ours, for temporal matting's plate prior (TemporalMattingOptions::plate_weight): after
+  // process(), likeness (resized on the colour's device) = 0-255, how well `color` fits the colour
+  // model's top mean lit or in a cast shadow (kernels PlateLikeness: brightness ratio 0.05-1.05,
+  // relative colour distortion under 0.08), 0 where `ahead` (the depth-ahead mask; null: no gate)
+  // marks measured depth in front of the background. Chosen on actor-1, 2, 4 and composite-gt04
+  // (src/matting/NOTES-matting.md, "Plate prior").
+  void plate_likeness(const Image<Rgb8>& color, const Image<std::uint8_t>* ahead,
+                      Image<std::uint8_t>& likeness) const;
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

@@ -59,6 +59,7 @@ ForegroundResult ForegroundResult::to(Device d) const {
   r.trimap = trimap.to(d);
   r.depth_filled = depth_filled.to(d);
   r.nmd_class = nmd_class.to(d);
+  r.plate_likeness = plate_likeness.to(d);
   if (!color.empty()) r.color = color.to(d);
   return r;
 }
@@ -104,6 +105,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, geometry_.disparity(), r.mask_color, r.mask_depth,
                         &r.nmd_class, ahead, deviation, &hold_);
+    if (opt_.plate_likeness) background_.plate_likeness(cur.color, ahead, r.plate_likeness);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);

@@ -24,6 +24,9 @@ struct ForegroundOptions {
   Device device = Device::CPU;  // where the stages run (frames are uploaded there)
   bool time_stages = false;     // synchronise after each stage and accumulate its time
   bool keep_color = false;      // the result holds the frame's colour too (a device-side copy)
+  // The result holds stage 1's clean-plate likeness (BackgroundModel::plate_likeness), for
+  // temporal matting's plate prior; set by the callers whose matting uses it.
+  bool plate_likeness = false;
 };
 
 // Everything of one frame, on the pipeline's device.
@@ -35,6 +38,7 @@ struct ForegroundResult {
   Image<std::uint8_t> color_deviation;  // levels from the colour model; empty without the detail band
   Image<std::uint16_t> depth_filled;                          // raw units, NMD filled
   Image<std::uint8_t> nmd_class;                              // NmdClass per pixel
+  Image<std::uint8_t> plate_likeness;  // 0-255, with ForegroundOptions::plate_likeness (else empty)
   Image<Rgb8> color;  // the input colour, with ForegroundOptions::keep_color (else empty)
   ForegroundResult to(Device d) const;
 };

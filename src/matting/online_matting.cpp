@@ -5,15 +5,16 @@
 namespace t3d::matting {
 
 namespace {
-ForegroundOptions keeping_color(ForegroundOptions o) {
+ForegroundOptions for_matting(ForegroundOptions o, const TemporalMattingOptions& matting) {
   o.keep_color = true;  // matting reads the colour of three frames; a device copy, no upload
+  o.plate_likeness = matting.plate_weight > 0;
   return o;
 }
 }  // namespace
 
 OnlineMatting::OnlineMatting(const SequenceInfo& info, ForegroundOptions foreground,
                              const TemporalMattingOptions& matting)
-    : device_(foreground.device), pipeline_(info, keeping_color(foreground)), matting_(matting) {}
+    : device_(foreground.device), pipeline_(info, for_matting(foreground, matting)), matting_(matting) {}
 
 OnlineAlpha OnlineMatting::matte(const ForegroundResult* prev, const ForegroundResult& cur,
                                  const ForegroundResult* next) {
@@ -23,7 +24,7 @@ OnlineAlpha OnlineMatting::matte(const ForegroundResult* prev, const ForegroundR
   OnlineAlpha a;
   a.index = cur.index;
   a.background_frame = cur.background_frame;
-  a.alpha = matting_.process(p, {&cur.color, &cur.trimap}, n, device_).to(Device::CPU);
+  a.alpha = matting_.process(p, {&cur.color, &cur.trimap, &cur.plate_likeness}, n, device_).to(Device::CPU);
   a.matting_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   a.plan_ms = matting_.last_plan_ms();
   a.solve = matting_.stats();

@@ -40,6 +40,8 @@ void validate(const TemporalMattingOptions& o) {
     throw UsageError("temporal matting: denoise_levels must be in [1, 255]");
   if (o.alpha_frames < 0 || o.alpha_frames > 255)
     throw UsageError("temporal matting: alpha_frames must be in [0, 255]");
+  if (!(o.plate_weight >= 0 && o.plate_weight <= 1))
+    throw UsageError("temporal matting: plate_weight must be in [0, 1]");
   if (o.partition.base_width < 1 || o.partition.base_height < 1 || o.partition.max_unknowns < 1)
     throw UsageError("temporal matting: block sizes and max_unknowns must be positive");
 }
@@ -65,6 +67,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "denoise_frames") o.denoise_frames = m.whole();
     else if (k == "denoise_levels") o.denoise_levels = m.whole();
     else if (k == "alpha_frames") o.alpha_frames = m.whole();
+    else if (k == "plate_weight") o.plate_weight = val();
     else if (k == "solver" && (m.text == "global" || m.text == "blocks"))
       o.partition = m.text == "global" ? global_partition() : PartitionOptions{};
     else if (k == "solver")
@@ -76,7 +79,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
                        "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
                        "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes, "
-                       "denoise_frames, denoise_levels, alpha_frames, solver, block_width, block_height, max_unknowns)");
+                       "denoise_frames, denoise_levels, alpha_frames, plate_weight, solver, block_width, block_height, max_unknowns)");
   });
   validate(o);
   return o;
@@ -182,8 +185,17 @@ Image<float> TemporalMatting::process(const MatteFrame& prev_in, const MatteFram
                          last_alpha_.width() == W && last_alpha_.height() == H &&
                          last_alpha_.device() == device;
   if (use_prior) f.prior = last_alpha_.cview();
+  Image<std::uint8_t> plate_d;
+  if (opt_.plate_weight > 0 && cur.plate && !cur.plate->empty()) {
+    if (cur.plate->width() != W || cur.plate->height() != H)
+      throw std::invalid_argument("temporal matting: the plate likeness must be " + std::to_string(W) + "x" +
+                                  std::to_string(H));
+    if (cur.plate->device() != device) plate_d = cur.plate->to(device);
+    f.plate = cur.plate->device() == device ? cur.plate->cview() : plate_d.cview();
+  }
   SolveParams sp;
   sp.prior_weight = opt_.previous_alpha_weight;
+  sp.plate_weight = opt_.plate_weight;
   sp.eps = opt_.epsilon;
   sp.lambda = opt_.lambda;
   sp.eps_knn = opt_.knn_epsilon;

@@ -125,6 +125,15 @@ struct TemporalMattingOptions {
   // known, enters the band or sees its window move restarts. Measured in
   // src/matting/NOTES-matting.md ("Still alpha").
   int alpha_frames = 8;
+  // Plate prior (ours, beyond the thesis): each unknown pixel of the current frame is pulled
+  // towards alpha 0 with weight plate_weight * likeness / 255 [0, 1], likeness being stage 1's
+  // clean-plate likeness (MatteFrame::plate: the colour is the background as learnt or in a cast
+  // shadow, and no measured depth stands in front of it). The weight is far below lambda, so it
+  // decides only where the matting Laplacian leaves alpha free: background seen through a narrow
+  // gap that the unknown band covers whole (between the legs, arm and torso), which the colour
+  // lines leave at the neighbours' alpha. 0 = off. Measured in src/matting/NOTES-matting.md
+  // ("Plate prior").
+  double plate_weight = 0.0;
 };
 
 void validate(const TemporalMattingOptions& opt);  // UsageError naming the option
@@ -144,6 +153,9 @@ PlanOptions plan_options(const TemporalMattingOptions& opt, Device device);
 struct MatteFrame {
   const Image<Rgb8>* color = nullptr;
   const Image<std::uint8_t>* trimap = nullptr;
+  // Stage 1's clean-plate likeness (ForegroundResult::plate_likeness), read for the current frame
+  // with plate_weight > 0; null or empty: no plate prior.
+  const Image<std::uint8_t>* plate = nullptr;
 };
 
 class TemporalMatting {

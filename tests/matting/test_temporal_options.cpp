@@ -37,6 +37,8 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(d.alpha_frames, 8);  // the still alpha, on by default
   EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=0").alpha_frames, 0);
   EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=3").denoise_frames, d.denoise_frames);
+  EXPECT_EQ(d.plate_weight, 0.0);  // the plate prior, off by default
+  EXPECT_EQ(parse_temporal_options("temporal:plate_weight=0.003").plate_weight, 0.003);
   // The partition (thesis 4.5.2) of the ablations: one block over the whole image, for example.
   const TemporalMattingOptions p =
       parse_temporal_options("temporal:block_width=640:block_height=480:max_unknowns=1000000");
@@ -66,7 +68,7 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
                            "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact",
                            "temporal:denoise_frames=-1", "temporal:denoise_frames=256",
                            "temporal:denoise_levels=0", "temporal:denoise_frames=2.5", "temporal:alpha_frames=-1",
-                           "temporal:alpha_frames=256"})
+                           "temporal:alpha_frames=256", "temporal:plate_weight=-0.1", "temporal:plate_weight=2"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
 

@@ -81,6 +81,19 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
   T3D_DISPATCH(device, color_deviation, color, model, deviation, nmixtures);
 }
 
+void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                    ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> likeness,
+                    const PlateParams& p, Device device) {
+  same_size(color, likeness, "plate_likeness");
+  if (ahead.data) same_size(color, ahead, "plate_likeness (ahead)");
+  if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures || model.width != color.width * p.nmixtures ||
+      model.height != color.height)
+    throw std::invalid_argument("plate_likeness: model size");
+  if (!(p.s_lo > 0.f) || !(p.s_hi >= p.s_lo) || !(p.cd2_max > 0.f))
+    throw std::invalid_argument("plate_likeness: needs 0 < s_lo <= s_hi and cd2_max > 0");
+  T3D_DISPATCH(device, plate_likeness, color, model, ahead, likeness, p);
+}
+
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device) {
   same_size(nmd_class, votes, "depth_hole_votes");
   T3D_DISPATCH(device, depth_hole_votes, nmd_class, votes);

@@ -38,6 +38,13 @@ void depth_ahead_mask(ImageView<const std::uint16_t> depth, ImageView<const Gaus
 void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
                      ImageView<std::uint8_t> deviation, int nmixtures, Device device);
 
+// Optional (not in the thesis): likeness = how well the colour fits the colour model's top mean,
+// lit or in a cast shadow, 0-255, 0 where `ahead` (optional, null data: no gate) is set
+// (PlateLikeness). model as for gmm_rgb_update, after it.
+void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                    ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> likeness,
+                    const PlateParams& p, Device device);
+
 // Optional (not in the thesis): votes += 1 (saturating) where nmd_class is not kClassValid, one
 // call per learning frame (DepthHoleVotes; read by fuse_masks' hole rule).
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device);
@@ -97,6 +104,8 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                         const DepthAheadParams&, DepthToDisparity);                            \
   void color_deviation(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<std::uint8_t>, \
                        int);                                                                   \
+  void plate_likeness(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<const std::uint8_t>, \
+                      ImageView<std::uint8_t>, const PlateParams&);                            \
   void depth_hole_votes(ImageView<const std::uint8_t>, ImageView<std::uint8_t>);               \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \

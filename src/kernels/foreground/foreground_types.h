@@ -74,6 +74,15 @@ struct DepthAheadParams {
   float min_steps;  // > 0
 };
 
+// Clean-plate likeness (ours, PlateLikeness in gmm_impl.h; read by temporal matting's plate
+// prior): how well a pixel's colour fits the colour model's top mean mu, lit or shadowed.
+struct PlateParams {
+  int nmixtures;     // K of the colour model
+  float s_lo, s_hi;  // brightness ratio s = I.mu / |mu|^2 accepted (0.05, 1.05)
+  float cd2_max;     // squared relative colour distortion at which the likeness reaches 0 (0.08^2)
+  float min_mu2;     // |mu|^2 below this: too dark to tell, likeness 0
+};
+
 // Trimap detail band (ours, mask_impl.h TrimapDetailBand): known-background pixels on thin
 // structures that deviate from the colour background model, near the unknown band, become unknown.
 struct DetailBandParams {

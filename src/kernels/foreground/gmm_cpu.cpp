@@ -35,6 +35,12 @@ void color_deviation(ImageView<const Rgb8> color, ImageView<const GaussRgb> mode
                        kernels::ColorDeviation{color, model, deviation, nmixtures});
 }
 
+void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                    ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> likeness,
+                    const PlateParams& p) {
+  parallel_for_2d_cpu(color.width, color.height, kernels::PlateLikeness{color, model, ahead, likeness, p});
+}
+
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes) {
   parallel_for_2d_cpu(votes.width, votes.height, kernels::DepthHoleVotes{nmd_class, votes});
 }

@@ -274,6 +274,48 @@ struct DepthAheadMask {
   }
 };
 
+// Clean-plate likeness (ours; PlateParams): 255 (1 - cd^2 / cd2_max), truncated, where the
+// colour I is the top Gaussian's mean mu scaled by a brightness ratio s = I.mu / |mu|^2 in
+// [s_lo, s_hi] (the background as learnt, or in a cast shadow) with squared relative colour
+// distortion cd^2 = |I - s mu|^2 / (s^2 |mu|^2) < cd2_max, else 0; also 0 where `ahead` (the
+// depth-ahead mask, optional) says measured depth is in front of the background. An
+// Epanechnikov weight rather than a Gaussian: only +, -, *, / (exact CPU/CUDA parity). Loop
+// range: every pixel; no neighbours.
+struct PlateLikeness {
+  ImageView<const Rgb8> color;
+  ImageView<const GaussRgb> model;
+  ImageView<const std::uint8_t> ahead;  // null data: no gate
+  ImageView<std::uint8_t> likeness;
+  PlateParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    const GaussRgb& g = model.row(y)[x * p.nmixtures];
+    int v = 0;
+    if (g.weight > 0.f && (ahead.data == nullptr || ahead(x, y) == 0)) {
+      const Rgb8 c = color(x, y);
+      const float I[3] = {float(c.r), float(c.g), float(c.b)};
+      float mu2 = 0.f, dot = 0.f;
+      for (int ch = 0; ch < 3; ++ch) {
+        mu2 += g.mean[ch] * g.mean[ch];
+        dot += I[ch] * g.mean[ch];
+      }
+      if (mu2 >= p.min_mu2) {
+        const float s = dot / mu2;
+        if (s >= p.s_lo && s <= p.s_hi) {
+          float e2 = 0.f;
+          for (int ch = 0; ch < 3; ++ch) {
+            const float e = I[ch] - s * g.mean[ch];
+            e2 += e * e;
+          }
+          const float cd2 = e2 / (s * s * mu2);
+          if (cd2 < p.cd2_max) v = int(255.f * (1.f - cd2 / p.cd2_max));
+        }
+      }
+    }
+    likeness(x, y) = std::uint8_t(v);
+  }
+};
+
 // Background depth holes (ours, for the adaptive fusion's hole rule, FuseMasks): one vote per
 // learning frame in which the pixel's depth was missing (nmd class not valid), saturating at
 // 255. A pixel missing in most learning frames is a hole of the background itself (a window, a

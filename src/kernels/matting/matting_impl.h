@@ -291,6 +291,10 @@ struct Frames {
   // kSchwarzRing px of a block's context E (where E does not end at the image border) are held
   // to it (weight lambda, like known pixels), and every current-frame unknown starts from it.
   ImageView<const float> boundary;
+  // Optional (null data: none): the current frame's clean-plate likeness, 0-255; with
+  // SolveParams::plate_weight each unknown of the current frame gets the data term
+  // plate_weight * likeness / 255 towards alpha 0 (temporal_matting.h, plate_weight).
+  ImageView<const std::uint8_t> plate;
   int count;    // 1 (per-frame closed form) or 3 (previous, current, next)
   int current;  // index of the frame whose alpha is kept
 };
@@ -301,6 +305,7 @@ struct SolveParams {
   double knn_weight = 1.0; // scale of every KNN window's Laplacian
   int knn_weighting = kColourLineWeights;
   double prior_weight = 0.0;  // weight of the previous alpha along the KNN links (see Frames::prior)
+  double plate_weight = 0.0;  // scale of the plate prior (see Frames::plate)
   double lambda = 100.0;
   int knn = 8;            // neighbours of the KNN window (window size knn + 1 <= 9)
   int search_radius = 3;  // KNN candidates within +-radius px (and all frames) inside E
@@ -680,16 +685,18 @@ T3D_HD inline void variable_constraint(const BlockDesc& b, const Frames& f, cons
   const int y = b.ey + r / b.ew, x = b.ex + r % b.ew;
   const std::uint8_t tri = f.trimap[t](x, y);
   const double beta = tri == 255 ? 1.0 : 0.0;
+  // The plate prior's data term towards alpha 0 (no right-hand side).
+  const double plate = f.plate.data != nullptr && t == f.current ? p.plate_weight * double(f.plate(x, y)) / 255.0 : 0.0;
   if (is_unknown(tri) && f.boundary.data != nullptr && t == f.current) {
     const double a = double(f.boundary(x, y));
     const bool held = on_schwarz_ring(b, x, y, f.boundary.width, f.boundary.height);
-    *d = held ? p.lambda : 0.0;
+    *d = held ? p.lambda : plate;
     *rhs = held ? p.lambda * a : 0.0;
     *x0 = a;
     return;
   }
   if (is_unknown(tri)) {
-    *d = 0.0;
+    *d = plate;
     *rhs = 0.0;
     *x0 = f.prior.data != nullptr && f.count == 3 ? double(f.prior(x, y)) : 0.5;
     return;
