@@ -1,4 +1,5 @@
-// Stages 1-3 together on every device: latency, trimap of the box scene, CPU parity.
+// Stages 1-3 together on every device: latency, trimap of the box scene, the clean-plate
+// likeness when asked for, CPU parity.
 #include "device_test.h"
 #include "matting/foreground_pipeline.h"
 #include "scenes.h"
@@ -9,9 +10,11 @@ using matting::ForegroundPipeline;
 using matting::ForegroundResult;
 
 namespace {
-std::vector<ForegroundResult> run_all(const test::BoxScene& s, int frames, int bg, Device d) {
+std::vector<ForegroundResult> run_all(const test::BoxScene& s, int frames, int bg, Device d,
+                                      bool plate_likeness = false) {
   ForegroundOptions o;
   o.device = d;
+  o.plate_likeness = plate_likeness;
   ForegroundPipeline p(s.info(frames, bg), o);
   std::vector<ForegroundResult> out;
   for (int t = 0; t < frames; ++t) {
@@ -63,11 +66,38 @@ TEST_P(ForegroundPipelineTest, TrimapOfAWalkingBox) {
   EXPECT_EQ(r.trimap(2, 2), 0);
 }
 
+// The wall (the learnt background) is the clean plate, the box (another colour, measured depth in
+// front) is not; without the option the result holds no likeness.
+TEST_P(ForegroundPipelineTest, CleanPlateLikenessOnTheWallNoneOnTheBox) {
+  const test::BoxScene s;
+  const int bg = 30, frames = 34;
+  EXPECT_TRUE(run_all(s, frames, bg, device()).back().plate_likeness.empty());
+  const auto res = run_all(s, frames, bg, device(), true);
+  const auto& r = res.back();
+  ASSERT_EQ(r.plate_likeness.width(), s.width);
+  const int dx = frames - 1 - bg;
+  int wall = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const bool box = x >= s.box_x0 + dx && x < s.box_x1 + dx && y >= s.box_y0 && y < s.box_y1;
+      const bool near = x >= s.box_x0 + dx - 3 && x < s.box_x1 + dx + s.shadow_px() + 3 && y >= s.box_y0 - 3 &&
+                        y < s.box_y1 + 3;
+      if (box) {
+        ASSERT_EQ(r.plate_likeness(x, y), 0) << x << "," << y;
+      } else if (!near) {
+        // noise sigma 2 on a 200-level wall: a relative colour distortion near 0.01, likeness ~250
+        ASSERT_GE(r.plate_likeness(x, y), 230) << x << "," << y;
+        ++wall;
+      }
+    }
+  EXPECT_GT(wall, s.width * s.height / 2);
+}
+
 TEST_P(ForegroundPipelineTest, MatchesTheCpuBackendExactly) {
   test::BoxScene s;
   s.noise_sigma = 6;
-  const auto ref = run_all(s, 24, 12, Device::CPU);
-  const auto got = run_all(s, 24, 12, device());
+  const auto ref = run_all(s, 24, 12, Device::CPU, true);
+  const auto got = run_all(s, 24, 12, device(), true);
   ASSERT_EQ(ref.size(), got.size());
   for (std::size_t f = 0; f < ref.size(); ++f) {
     const auto &a = ref[f], &b = got[f];
@@ -77,6 +107,7 @@ TEST_P(ForegroundPipelineTest, MatchesTheCpuBackendExactly) {
       ASSERT_EQ(a.trimap.data()[i], b.trimap.data()[i]) << f;
       ASSERT_EQ(a.depth_filled.data()[i], b.depth_filled.data()[i]) << f;
       ASSERT_EQ(a.nmd_class.data()[i], b.nmd_class.data()[i]) << f;
+      ASSERT_EQ(a.plate_likeness.data()[i], b.plate_likeness.data()[i]) << f;
     }
   }
 }

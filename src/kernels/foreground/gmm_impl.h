@@ -186,6 +186,30 @@ struct GmmDepthUpdate {
   }
 };
 
+// Horprasert et al.'s (1999) decomposition of a colour I against a background mean mu: the
+// brightness ratio b = I.mu / |mu|^2 and e2 = |I - b mu|^2, the squared distance from the line
+// through mu (unnormalised; e2 / (b^2 |mu|^2) is the squared relative colour distortion). Callers
+// check mu2 before they use b. Shared by the colour shadow test and the clean-plate likeness.
+struct Shading {
+  float mu2, b, e2;
+};
+T3D_HD inline Shading shading(const Rgb8& c, const float mu[3]) {
+  const float I[3] = {float(c.r), float(c.g), float(c.b)};
+  Shading s{0.f, 0.f, 0.f};
+  float im = 0.f;
+  for (int ch = 0; ch < 3; ++ch) {
+    im += I[ch] * mu[ch];
+    s.mu2 += mu[ch] * mu[ch];
+  }
+  if (!(s.mu2 > 0.f)) return s;
+  s.b = im / s.mu2;
+  for (int ch = 0; ch < 3; ++ch) {
+    const float d = I[ch] - s.b * mu[ch];
+    s.e2 += d * d;
+  }
+  return s;
+}
+
 // Colour mask pixels that are cast shadows on the background (see ColorShadowParams) become
 // background. Runs after GmmRgbUpdate on the updated model; Gaussian 0, the top-ranked one, is
 // the background's most probable mode (it is always among the background Gaussians). Only +, -,
@@ -207,22 +231,10 @@ struct ColorShadowSuppress {
     }
     const GaussRgb& g = model.row(y)[x * p.nmixtures];
     if (!(g.weight > 0.f)) return;
-    const Rgb8 c = color(x, y);
-    const float I[3] = {float(c.r), float(c.g), float(c.b)};
-    float im = 0.f, mm = 0.f;
-    for (int ch = 0; ch < 3; ++ch) {
-      im += I[ch] * g.mean[ch];
-      mm += g.mean[ch] * g.mean[ch];
-    }
-    if (!(mm >= p.min_mu2)) return;
-    const float b = im / mm;
-    if (!(b >= p.beta_lo && b <= p.beta_hi)) return;
-    float cd = 0.f;
-    for (int ch = 0; ch < 3; ++ch) {
-      const float d = I[ch] - b * g.mean[ch];
-      cd += d * d;
-    }
-    if (cd <= p.chroma2 * (b * b) * mm) mask(x, y) = 0;
+    const Shading sh = shading(color(x, y), g.mean);
+    if (!(sh.mu2 >= p.min_mu2)) return;
+    if (!(sh.b >= p.beta_lo && sh.b <= p.beta_hi)) return;
+    if (sh.e2 <= p.chroma2 * (sh.b * sh.b) * sh.mu2) mask(x, y) = 0;
   }
 };
 
@@ -292,24 +304,10 @@ struct PlateLikeness {
     const GaussRgb& g = model.row(y)[x * p.nmixtures];
     int v = 0;
     if (g.weight > 0.f && (ahead.data == nullptr || ahead(x, y) == 0)) {
-      const Rgb8 c = color(x, y);
-      const float I[3] = {float(c.r), float(c.g), float(c.b)};
-      float mu2 = 0.f, dot = 0.f;
-      for (int ch = 0; ch < 3; ++ch) {
-        mu2 += g.mean[ch] * g.mean[ch];
-        dot += I[ch] * g.mean[ch];
-      }
-      if (mu2 >= p.min_mu2) {
-        const float s = dot / mu2;
-        if (s >= p.s_lo && s <= p.s_hi) {
-          float e2 = 0.f;
-          for (int ch = 0; ch < 3; ++ch) {
-            const float e = I[ch] - s * g.mean[ch];
-            e2 += e * e;
-          }
-          const float cd2 = e2 / (s * s * mu2);
-          if (cd2 < p.cd2_max) v = int(255.f * (1.f - cd2 / p.cd2_max));
-        }
+      const Shading sh = shading(color(x, y), g.mean);
+      if (sh.mu2 >= p.min_mu2 && sh.b >= p.s_lo && sh.b <= p.s_hi) {
+        const float cd2 = sh.e2 / (sh.b * sh.b * sh.mu2);
+        if (cd2 < p.cd2_max) v = int(255.f * (1.f - cd2 / p.cd2_max));
       }
     }
     likeness(x, y) = std::uint8_t(v);
