@@ -12,7 +12,9 @@ usage: scripts/composite_cut_study.py SEQ WINDOWS MATTE_OUT...
 
 "At the cut": the 22 rows above the lowest row with ground-truth alpha > 0.5 and the 4 below it.
 dtSSD as `eval matte` computes it (per frame over all pixels, x 100, mean over the windows'
-transitions), and once more with the cut's rows left out of the sum (the same N)."""
+transitions), and once more with the cut's rows left out of the sum (the same N). "Contraction":
+the band's squared error left after an oracle contraction about 0.5, 0.5 + c (alpha - 0.5), as a
+fraction of the matte's own (the best c is chosen with the truth)."""
 import sys
 import cv2
 import numpy as np
@@ -27,6 +29,8 @@ for out in outs:
     sq = sq_cut = ad = ad_cut = 0.0
     dt, dt_cut = [], []
     band = {b: [0, 0.0, 0.0, 0.0] for b in bins}  # pixels, squared error, sum alpha, sum truth
+    factors = [1.0, 0.9, 0.8, 0.7]
+    contracted = [0.0] * len(factors)
     for w0, w1 in wins:
         for t in range(w0, w1 + 1):
             g, a = gt(t), al(t)
@@ -37,6 +41,8 @@ for out in outs:
             sq += (e ** 2).sum(); sq_cut += (e[cut] ** 2).sum()
             ad += np.abs(e).sum(); ad_cut += np.abs(e[cut]).sum()
             unknown = cv2.imread(f'{out}/trimap/{t:06d}.png', cv2.IMREAD_UNCHANGED) == 128
+            for i, c in enumerate(factors):
+                contracted[i] += ((np.clip(0.5 + c * (a - 0.5), 0, 1) - g)[unknown] ** 2).sum()
             for lo, hi in bins:
                 m = unknown & (g >= lo) & (g < hi)
                 band[(lo, hi)][0] += m.sum(); band[(lo, hi)][1] += (e[m] ** 2).sum()
@@ -50,3 +56,4 @@ for out in outs:
     for (lo, hi), (n, s, sa, sg) in band.items():
         if n:
             print(f'  band, truth in [{lo:g}, {hi:g}): {n} px, squared error {s:.1f}, mean alpha {sa / n:.3f} vs truth {sg / n:.3f}')
+    print('  contraction ' + ', '.join(f'c = {c:g}: {v / contracted[0]:.3f}' for c, v in zip(factors, contracted)))

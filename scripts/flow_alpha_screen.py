@@ -9,7 +9,9 @@ the cut edge and the band's bias", last bullets).
 usage: scripts/flow_alpha_screen.py SEQ MATTE_OUT FIRST LAST [K,K,...]
   MATTE_OUT: `tele3d matte --stages all --method temporal --in SEQ --out ...` (alpha/, trimap/)
   FIRST..LAST: a run of consecutive frames, filtered from FIRST on (k = 0: the matte as it is).
-Prints dtSSD (as `eval matte`: per frame over all pixels, x 100, mean), MAD and MSE (x 1e3)."""
+Prints dtSSD (as `eval matte`: per frame over all pixels, x 100, mean), MAD and MSE (x 1e3), and
+for the matte as it is the share of the summed dtSSD^2 at pixels whose trimap label changed
+(entering or leaving the band), and at those whose truth stayed 0 or 1 there."""
 import sys
 import cv2
 import numpy as np
@@ -23,6 +25,7 @@ H, W = load(f'{seq}/gt/alpha/{f0:06d}.png').shape
 gx, gy = np.meshgrid(np.arange(W, dtype=np.float32), np.arange(H, dtype=np.float32))
 scores = {k: [] for k in [0.0] + ks}
 last = {}
+split = {'all': 0.0, 'label changed': 0.0, 'label changed, truth still 0 or 1': 0.0}
 for t in range(f0, f1 + 1):
     a, g = load(f'{out}/alpha/{t:06d}.png'), load(f'{seq}/gt/alpha/{t:06d}.png')
     c = colour(t)
@@ -33,6 +36,12 @@ for t in range(f0, f1 + 1):
         conf = np.exp(-cv2.blur(((c - warped) ** 2).sum(2), (3, 3)) / (2 * 6.0 ** 2))
         unknown = cv2.imread(f'{out}/trimap/{t:06d}.png', cv2.IMREAD_UNCHANGED) == 128
         g0 = load(f'{seq}/gt/alpha/{t - 1:06d}.png')
+        tri0 = cv2.imread(f'{out}/trimap/{t - 1:06d}.png', cv2.IMREAD_UNCHANGED)
+        changed = cv2.imread(f'{out}/trimap/{t:06d}.png', cv2.IMREAD_UNCHANGED) != tri0
+        d2 = ((a - last[0.0]) - (g - g0)) ** 2
+        split['all'] += d2.sum()
+        split['label changed'] += d2[changed].sum()
+        split['label changed, truth still 0 or 1'] += d2[changed & (g == g0) & ((g == 0) | (g == 1))].sum()
     for k in scores:
         cur = a
         if k > 0 and t > f0:
@@ -45,3 +54,5 @@ for t in range(f0, f1 + 1):
 for k, s in scores.items():
     m = np.mean(s, axis=0)
     print(f'k = {k:g}: dtSSD {m[0]:.4f}, MAD {m[1]:.3f}, MSE {m[2]:.4f}')
+for k in list(split)[1:]:
+    print(f'{k}: {split[k] / split["all"]:.3f} of the summed dtSSD^2')

@@ -45,7 +45,7 @@ void run_matte(const MatteArgs& a) {
   fo.trimap.fusion = matting::fusion_from_string(a.fusion);
   fo.background_frames = a.background_frames;
   fo.time_stages = true;
-  fo.plate_likeness = a.stages == "all" && eval::matte_method_uses_plate(a.method);
+  fo.plate_likeness = a.stages == "all" && eval::matte_methods_use_plate({a.method});
   if (fo.background_frames < 0 && info.background_frames < 1)
     throw UsageError(info.path + " gives no background_frames; pass --background-frames");
   matting::ForegroundPipeline pipeline(info, fo);

@@ -39,7 +39,7 @@ nlohmann::json evaluate_matte(io::SequenceReader& reader, const MatteEvalOptions
   std::vector<std::unique_ptr<MatteMethod>> methods;
   for (const auto& n : names) methods.push_back(make_matte_method(n, options.foreground.device));
   matting::ForegroundOptions fo = options.foreground;
-  for (const auto& n : names) fo.plate_likeness |= matte_method_uses_plate(n);
+  fo.plate_likeness = fo.plate_likeness || matte_methods_use_plate(names);
   matting::ForegroundPipeline pipeline(info, fo);
   const int bg = pipeline.background_frames();
   if (frames <= bg)

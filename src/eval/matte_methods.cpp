@@ -158,8 +158,10 @@ const std::vector<std::string>& matte_method_names() {
   return n;
 }
 
-bool matte_method_uses_plate(const std::string& name) {
-  return (name == "temporal" || name.rfind("temporal:", 0) == 0) && parse_temporal_options(name).plate_weight > 0;
+bool matte_methods_use_plate(const std::vector<std::string>& names) {
+  for (const std::string& n : names)
+    if ((n == "temporal" || n.rfind("temporal:", 0) == 0) && parse_temporal_options(n).plate_weight > 0) return true;
+  return false;
 }
 
 std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device device) {

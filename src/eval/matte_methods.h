@@ -38,9 +38,10 @@ class MatteMethod {
   double ms_ = 0;
 };
 
-// Whether the named method reads stage 1's clean-plate likeness (temporal with plate_weight > 0):
-// the caller then sets ForegroundOptions::plate_likeness. Throws UsageError for a bad spec.
-bool matte_method_uses_plate(const std::string& name);
+// Whether any of the named methods reads stage 1's clean-plate likeness (temporal with
+// plate_weight > 0): the caller then sets ForegroundOptions::plate_likeness. Throws UsageError for
+// a bad spec.
+bool matte_methods_use_plate(const std::vector<std::string>& names);
 
 // Throws UsageError for an unknown name. `device`: where closed-form / temporal run.
 std::unique_ptr<MatteMethod> make_matte_method(const std::string& name, Device device);

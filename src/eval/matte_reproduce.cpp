@@ -252,7 +252,7 @@ Run run_methods(io::SequenceReader& seq, const std::vector<std::string>& names, 
   fo.trimap.fusion = fusion;
   fo.time_stages = time_stages;
   fo.background_frames = background_frames;
-  for (const auto& n : names) fo.plate_likeness |= matte_method_uses_plate(n);
+  fo.plate_likeness = matte_methods_use_plate(names);
   matting::ForegroundPipeline pipeline(seq.info(), fo);
   std::vector<std::unique_ptr<MatteMethod>> ms;
   for (const auto& n : names) ms.push_back(make_matte_method(n, Device::CPU));

@@ -41,11 +41,14 @@ std::vector<OnlineAlpha> run_online(const test::BoxScene& s, Device d, const Tem
   return out;
 }
 
-// The explicit composition of the stages, against which the online pipeline must agree; with
-// plate_weight > 0 also stage 1's clean-plate likeness passed to the solve (MatteFrame::plate).
-void expect_the_explicit_composition(const test::BoxScene& s, Device device, const TemporalMattingOptions& m) {
-  const std::vector<OnlineAlpha> online = run_online(s, device, m);
-  ASSERT_EQ(int(online.size()), kFrames);
+// The explicit composition of the stages, against which the online pipeline's alphas must agree;
+// with plate_weight > 0 also stage 1's clean-plate likeness passed to the solve (MatteFrame::plate).
+// Returns the online alphas.
+std::vector<OnlineAlpha> expect_the_explicit_composition(const test::BoxScene& s, Device device,
+                                                         const TemporalMattingOptions& m) {
+  std::vector<OnlineAlpha> online = run_online(s, device, m);
+  EXPECT_EQ(int(online.size()), kFrames);
+  if (int(online.size()) != kFrames) return online;
   // Reference: all stage 1-3 results first, then temporal matting frame by frame with the
   // neighbours (none before the first and after the last frame), each frame's colour passed
   // through the matting's input (the temporal colour denoising) once, in order.
@@ -69,19 +72,22 @@ void expect_the_explicit_composition(const test::BoxScene& s, Device device, con
     const Image<float> want =
         tm.process(prev, {&color[t], &fg[t].trimap, &fg[t].plate_likeness}, next, device).to(Device::CPU);
     const OnlineAlpha& a = online[t];
-    ASSERT_EQ(a.index, t);
+    EXPECT_EQ(a.index, t);
     EXPECT_EQ(a.background_frame, t < kBackground);
-    ASSERT_EQ(a.alpha.width(), s.width);
-    ASSERT_EQ(a.alpha.device(), Device::CPU);
+    EXPECT_EQ(a.alpha.width(), s.width);
+    EXPECT_EQ(a.alpha.device(), Device::CPU);
+    if (a.index != t || a.alpha.width() != s.width || a.alpha.device() != Device::CPU) return online;
     const Image<std::uint8_t> tri = fg[t].trimap.to(Device::CPU);
     unknown_frames += std::count(tri.data(), tri.data() + tri.size(), std::uint8_t(128)) > 0;
     // CPU: bit for bit. CUDA: the block CG adds window products with atomics, whose order (and so
     // the last bits of a sum) differs between two launches of the same system; seen at 1 ulp.
     const float tol = device == Device::CPU ? 0.0f : 1e-6f;
-    for (std::size_t i = 0; i < want.size(); ++i)
-      ASSERT_LE(std::abs(a.alpha.data()[i] - want.data()[i]), tol) << t << " " << i;
+    float worst = 0;
+    for (std::size_t i = 0; i < want.size(); ++i) worst = std::max(worst, std::abs(a.alpha.data()[i] - want.data()[i]));
+    EXPECT_LE(worst, tol) << "frame " << t;
   }
   EXPECT_GE(unknown_frames, kFrames - kBackground);  // the box frames were matted, not just labelled
+  return online;
 }
 }  // namespace
 
@@ -100,8 +106,8 @@ TEST_P(OnlineMattingTest, WithThePlatePriorAsTheExplicitComposition) {
   s.noise_sigma = 4;
   TemporalMattingOptions m;
   m.plate_weight = 1;  // the box's band is mostly near known background: the strongest weight
-  expect_the_explicit_composition(s, device(), m);
-  const std::vector<OnlineAlpha> with = run_online(s, device(), m), without = run_online(s, device());
+  const std::vector<OnlineAlpha> with = expect_the_explicit_composition(s, device(), m);
+  const std::vector<OnlineAlpha> without = run_online(s, device());
   ASSERT_EQ(with.size(), without.size());
   double changed = 0;
   for (std::size_t f = 0; f < with.size(); ++f)

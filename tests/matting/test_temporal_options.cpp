@@ -73,6 +73,13 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
 }
 
 // closed-form:key=value:... (the same spec syntax; starts from the block solver).
+TEST(TemporalOptions, OnlyATemporalSpecWithAPlateWeightAsksForTheLikeness) {
+  EXPECT_FALSE(eval::matte_methods_use_plate({}));
+  EXPECT_FALSE(eval::matte_methods_use_plate({"bgsub", "closed-form", "temporal", "temporal:plate_weight=0"}));
+  EXPECT_TRUE(eval::matte_methods_use_plate({"bgsub", "temporal:plate_weight=0.003"}));
+  EXPECT_THROW(eval::matte_methods_use_plate({"temporal:plate_weight=2"}), UsageError);
+}
+
 TEST(ClosedFormOptions, SpecStartsFromTheBlockSolverAndSetsItsKeys) {
   const ClosedFormOptions d;
   EXPECT_EQ(parse_closed_form_options("closed-form").solver, ClosedFormSolver::Blocks);
