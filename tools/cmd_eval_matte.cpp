@@ -19,7 +19,7 @@ using namespace t3d;
 
 struct EvalMatteArgs {
   std::string in, methods, json, backend = "cpu", windows;
-  int frames = 0, background_frames = -1;
+  int frames = 0, background_frames = -1, warmup = 2;
   bool force = false;
 };
 
@@ -47,6 +47,8 @@ void run_eval_matte(const EvalMatteArgs& a) {
   if (a.background_frames < -1) throw UsageError("--background-frames must be >= 0");
   o.foreground.background_frames = a.background_frames;
   o.windows = parse_windows(a.windows);
+  if (a.warmup < 0) throw UsageError("--warmup must be >= 0");
+  o.warmup = a.warmup;
   auto reader = io::open_sequence(a.in);
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
   tools::Progress progress("eval matte", n);
@@ -55,7 +57,8 @@ void run_eval_matte(const EvalMatteArgs& a) {
   result["options"] = {{"methods", a.methods.empty() ? "all" : a.methods},
                        {"backend", a.backend},
                        {"frames", a.frames},
-                       {"windows", o.windows}};
+                       {"windows", o.windows},
+                       {"warmup", o.warmup}};
   eval::write_result_json(a.json, result, a.force);
   tools::info("eval matte: wrote " + a.json);
 }
@@ -71,8 +74,9 @@ void setup_eval_matte(CLI::App& sub) {
   sub.add_option("--background-frames", a->background_frames,
                  "background-only leading frames (default: the sequence's; composites have none)");
   sub.add_option("--windows", a->windows,
-                 "score only these frame ranges, FIRST-LAST,...; the methods start afresh 2 frames before "
-                 "each (default: every frame after the background frames)");
+                 "score only these frame ranges, FIRST-LAST,...; the methods start afresh --warmup frames "
+                 "before each (default: every frame after the background frames)");
+  sub.add_option("--warmup", a->warmup, "with --windows: frames each method runs before a window (default 2)");
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_matte(*a); });
 }

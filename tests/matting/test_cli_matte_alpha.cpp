@@ -3,6 +3,7 @@
 // input (missing sequence, no ground-truth alpha), nothing written on failure.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,54 @@ TEST_F(CliMatteAlpha, EvalMatteWindowsScoreOnlyTheirFrames) {
     EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows " + bad + " --json " +
                   json.string()), 2) << bad;
   EXPECT_FALSE(fs::exists(json));
+}
+
+// --warmup: how many frames each method runs before a window. Per-frame methods do not depend on
+// it. Temporal matting does (its colour denoising, still alpha and warm start keep state), and a
+// warm-up that reaches back to the first frame after the background ones is a continuous run:
+// the window's MAD is then the one of `tele3d matte`'s alpha over the same frames (16-bit PNG).
+TEST_F(CliMatteAlpha, EvalMatteWarmupIsTheHistoryBeforeEachWindow) {
+  const std::string tag = std::to_string(::getpid());
+  auto eval = [&](const std::string& methods, int warmup) {
+    const fs::path json = fs::temp_directory_path() / ("t3d_matte_warm_" + tag + ".json");
+    fs::remove(json);
+    std::string err;
+    EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods " + methods + " --windows 12-14 --warmup " +
+                      std::to_string(warmup) + " --json " + json.string(), &err), 0) << err;
+    std::ifstream f(json);
+    nlohmann::json j = nlohmann::json::parse(f);
+    fs::remove(json);
+    EXPECT_EQ(j.at("options").at("warmup"), warmup);
+    return j.at("methods");
+  };
+  const nlohmann::json cold = eval("bgsub,closed-form", 0), warm = eval("bgsub,closed-form", 3);
+  for (const char* m : {"bgsub", "closed-form"})
+    for (const char* k : {"mad", "mse", "dtssd"})
+      EXPECT_DOUBLE_EQ(cold.at(m).at(k).get<double>(), warm.at(m).at(k).get<double>()) << m << " " << k;
+
+  const fs::path out = fs::temp_directory_path() / ("t3d_matte_warm_out_" + tag);
+  fs::remove_all(out);
+  std::string err;
+  ASSERT_EQ(run("matte --stages all --method temporal --in " + seq_.string() + " --out " + out.string(), &err), 0)
+      << err;
+  double mad = 0;
+  for (int t = 12; t <= 14; ++t) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", t);
+    cv::Mat a = cv::imread((out / "alpha" / name).string(), cv::IMREAD_UNCHANGED);
+    cv::Mat g = cv::imread((seq_ / "gt" / "alpha" / name).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(a.empty() || g.empty()) << name;
+    ASSERT_EQ(a.depth(), CV_16U);
+    a.convertTo(a, CV_64F, 1.0 / 65535);
+    g.convertTo(g, CV_64F, g.depth() == CV_16U ? 1.0 / 65535 : 1.0 / 255);
+    mad += cv::mean(cv::abs(a - g))[0] * 1e3 / 3;
+  }
+  fs::remove_all(out);
+  // Frames 8-11 before the window: warm-up 4 is the continuous run.
+  EXPECT_NEAR(eval("temporal", 4).at("temporal").at("mad").get<double>(), mad, 0.01);
+  EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows 12-14 --warmup -1 --json " +
+                (out.string() + ".json")), 2);
+  EXPECT_FALSE(fs::exists(out.string() + ".json"));
 }
 
 TEST_F(CliMatteAlpha, EvalMatteExitCodes) {
