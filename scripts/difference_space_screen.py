@@ -16,35 +16,16 @@ squared error and dtSSD (as `tele3d eval matte` defines them) per model.
 """
 import sys
 
-import cv2
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as sla
 
-from plate_prior_study import EPS, LAMBDA, laplacian, read
+from plate_prior_study import EPS, assemble, laplacian, read, solve, window_indices
 
 
 def difference_laplacian(diff, unknown, gamma):
-    h, w = unknown.shape
-    win = cv2.dilate(unknown.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
-    win[0, :] = win[-1, :] = win[:, 0] = win[:, -1] = False
-    cy, cx = np.nonzero(win)
-    idx = np.stack([(cy + dy) * w + (cx + dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], 1)
+    idx = window_indices(unknown)
     X = np.concatenate([diff.reshape(-1, 3)[idx], np.ones(idx.shape + (1,))], 2)
     M = np.einsum('nki,nkj->nij', X, X) + np.diag([EPS, EPS, EPS, gamma])[None]
-    val = np.eye(9)[None] - np.einsum('nki,nij,nlj->nkl', X, np.linalg.inv(M), X)
-    rows, cols = np.repeat(idx, 9, 1).ravel(), np.tile(idx, (1, 9)).ravel()
-    return sp.csr_matrix((val.ravel(), (rows, cols)), shape=(h * w, h * w))
-
-
-def solve(lap, tri):
-    ids = np.nonzero(np.asarray(abs(lap).sum(1) > 0).ravel() | (tri == 128).ravel())[0]
-    known = (tri != 128).ravel().astype(float)[ids]
-    beta = (tri == 255).ravel().astype(float)[ids]
-    x = sla.spsolve((lap[ids][:, ids] + sp.diags(LAMBDA * known)).tocsc(), LAMBDA * beta)
-    alpha = (tri == 255).astype(float).ravel()
-    alpha[ids] = np.clip(x, 0, 1)
-    return alpha.reshape(tri.shape)
+    return assemble(idx, np.eye(9)[None] - np.einsum('nki,nij,nlj->nkl', X, np.linalg.inv(M), X), unknown.size)
 
 
 def main():

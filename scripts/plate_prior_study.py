@@ -30,19 +30,43 @@ def read(path):
     return cv2.imread(path, cv2.IMREAD_UNCHANGED)
 
 
-def laplacian(image, unknown):
-    """Levin's matting Laplacian over the 3x3 windows that touch an unknown pixel."""
-    h, w = unknown.shape
+def window_indices(unknown):
+    """Flat pixel indices (n x 9) of the 3x3 windows that touch an unknown pixel."""
+    w = unknown.shape[1]
     win = cv2.dilate(unknown.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
     win[0, :] = win[-1, :] = win[:, 0] = win[:, -1] = False
     cy, cx = np.nonzero(win)
-    idx = np.stack([(cy + dy) * w + (cx + dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], 1)
+    return np.stack([(cy + dy) * w + (cx + dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], 1)
+
+
+def assemble(idx, val, size):
+    """The sparse sum of the windows' 9x9 matrices val (n x 9 x 9) over their pixels idx."""
+    rows, cols = np.repeat(idx, 9, 1).ravel(), np.tile(idx, (1, 9)).ravel()
+    return sp.csr_matrix((val.ravel(), (rows, cols)), shape=(size, size))
+
+
+def laplacian(image, unknown):
+    """Levin's matting Laplacian over the 3x3 windows that touch an unknown pixel."""
+    idx = window_indices(unknown)
     pix = image.reshape(-1, 3)[idx]
     d = pix - pix.mean(1, keepdims=True)
     inv = np.linalg.inv(np.einsum('nki,nkj->nij', d, d) / 9 + EPS / 9 * np.eye(3))
     val = np.eye(9)[None] - (1 + np.einsum('nki,nij,nlj->nkl', d, inv, d)) / 9
-    rows, cols = np.repeat(idx, 9, 1).ravel(), np.tile(idx, (1, 9)).ravel()
-    return sp.csr_matrix((val.ravel(), (rows, cols)), shape=(h * w, h * w))
+    return assemble(idx, val, unknown.size)
+
+
+def solve(lap, tri, extra=0.0):
+    """(L + lambda D + diag(extra)) alpha = lambda beta over the pixels some window touches and the
+    unknowns; the other known pixels keep their label. extra: a per-pixel data weight (or 0)."""
+    unknown = tri == 128
+    ids = np.nonzero(np.asarray(abs(lap).sum(1) > 0).ravel() | unknown.ravel())[0]
+    known = (~unknown).ravel().astype(float)[ids]
+    beta = (tri == 255).ravel().astype(float)[ids]
+    diag = LAMBDA * known + (np.ravel(extra)[ids] if np.ndim(extra) else extra)
+    x = sla.spsolve((lap[ids][:, ids] + sp.diags(diag)).tocsc(), LAMBDA * beta)
+    alpha = (tri == 255).astype(float).ravel()
+    alpha[ids] = np.clip(x, 0, 1)
+    return alpha.reshape(tri.shape)
 
 
 def main():
@@ -63,10 +87,6 @@ def main():
             g /= 65535.0 if g.max() > 255 else 255.0
             unknown = tri == 128
             lap = laplacian(colour[..., ::-1] / 255.0, unknown)
-            ids = np.nonzero(np.asarray(abs(lap).sum(1) > 0).ravel() | unknown.ravel())[0]
-            lap = lap[ids][:, ids]
-            known = (tri != 128).ravel().astype(float)[ids]
-            beta = (tri == 255).ravel().astype(float)[ids]
             s = (colour * plate).sum(2) / np.maximum((plate * plate).sum(2), 1)
             cd = np.sqrt(((colour - s[..., None] * plate) ** 2).sum(2)) / np.maximum(
                 s * np.sqrt((plate * plate).sum(2)), 1e-6)
@@ -76,10 +96,7 @@ def main():
                 ahead = measured & (z > 0) & (plate_depth > 0) & ((1 / z - 1 / plate_depth) * steps_per_inv_m > GATE_STEPS)
             for gamma, c in settings:
                 w = gamma * np.maximum(0, 1 - cd ** 2 / (c * c)) * ((s >= S_LO) & (s <= S_HI)) * unknown * ~ahead
-                x = sla.spsolve((lap + sp.diags(LAMBDA * known + w.ravel()[ids])).tocsc(), LAMBDA * beta)
-                alpha = (tri == 255).astype(float).ravel()
-                alpha[ids] = np.clip(x, 0, 1)
-                alpha = alpha.reshape(tri.shape)
+                alpha = solve(lap, tri, w)
                 alphas[(gamma, c)][f] = alpha
                 errors[(gamma, c)].append((np.abs(alpha - g).mean() * 1e3, ((alpha - g) ** 2).mean() * 1e3))
             truth[f] = g

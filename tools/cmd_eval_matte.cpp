@@ -20,7 +20,7 @@ using namespace t3d;
 struct EvalMatteArgs {
   std::string in, methods, json, backend = "cpu", windows;
   int frames = 0, background_frames = -1, warmup = 2;
-  bool force = false;
+  bool force = false, warmup_given = false;
 };
 
 // "A-B,C-D" -> {{A, B}, {C, D}}; order and range are checked by evaluate_matte.
@@ -48,6 +48,7 @@ void run_eval_matte(const EvalMatteArgs& a) {
   o.foreground.background_frames = a.background_frames;
   o.windows = parse_windows(a.windows);
   if (a.warmup < 0) throw UsageError("--warmup must be >= 0");
+  if (a.warmup_given && o.windows.empty()) throw UsageError("--warmup needs --windows (without it every frame is matted)");
   o.warmup = a.warmup;
   auto reader = io::open_sequence(a.in);
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
@@ -76,7 +77,8 @@ void setup_eval_matte(CLI::App& sub) {
   sub.add_option("--windows", a->windows,
                  "score only these frame ranges, FIRST-LAST,...; the methods start afresh --warmup frames "
                  "before each (default: every frame after the background frames)");
-  sub.add_option("--warmup", a->warmup, "with --windows: frames each method runs before a window (default 2)");
+  sub.add_option("--warmup", a->warmup, "with --windows: frames each method runs before a window (default 2)")
+      ->each([a](const std::string&) { a->warmup_given = true; });
   sub.add_flag("--force", a->force, "replace an existing result file");
   sub.callback([a] { run_eval_matte(*a); });
 }

@@ -170,6 +170,8 @@ TEST_F(CliMatteAlpha, EvalMatteWarmupIsTheHistoryBeforeEachWindow) {
   EXPECT_NEAR(eval("temporal", 4).at("temporal").at("mad").get<double>(), mad, 0.01);
   EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --windows 12-14 --warmup -1 --json " +
                 (out.string() + ".json")), 2);
+  EXPECT_EQ(run("eval matte --in " + seq_.string() + " --methods bgsub --warmup 3 --json " + (out.string() + ".json")),
+            2);  // no --windows: nothing to warm up for
   EXPECT_FALSE(fs::exists(out.string() + ".json"));
 }
 
