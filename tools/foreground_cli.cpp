@@ -47,6 +47,18 @@ void add_stage_options(CLI::App& app, matting::ForegroundOptions& fo) {
                "adaptive fusion in the background's own depth holes (depth missing in most learning "
                "frames): pixels whose depth is a noise fill take the colour mask (default on; "
                "--no-hole-color: the usual rule)");
+  app.add_option("--silhouette-grow", fo.trimap.silhouette_grow,
+                 "adaptive fusion, binary mask only: steps in which background pixels next to the mask "
+                 "join it where their colour leaves the background's chromaticity (0: off)");
+  app.add_option("--silhouette-shrink", fo.trimap.silhouette_shrink,
+                 "adaptive fusion, binary mask only: then steps in which mask pixels next to the "
+                 "background leave it where their colour matches the background's (0: off)");
+  app.add_option("--silhouette-chroma", fo.trimap.silhouette_chroma,
+                 "silhouette grow: levels off the line through the background mean");
+  app.add_option("--silhouette-chroma-relative", fo.trimap.silhouette_chroma_relative,
+                 "silhouette grow: and this fraction of the shaded background's length");
+  app.add_option("--silhouette-plate", fo.trimap.silhouette_plate,
+                 "silhouette shrink: colour deviation (max over channels) below this many levels");
   app.add_option("--depth-ahead-steps", fo.background.depth_ahead_steps,
                  "colour rescue: disparity steps in front of the background that count as ahead");
   app.add_option("--erode-iterations", fo.trimap.erode_iterations, "trimap: 5x5-diamond erosions (thesis: 2)");
@@ -95,6 +107,11 @@ nlohmann::json stage_options_json(const matting::ForegroundOptions& fo) {
           {"camouflage_interior", fo.trimap.camouflage_interior},
           {"noise_depth", fo.trimap.noise_depth},
           {"hole_color", fo.trimap.hole_color},
+          {"silhouette_grow", fo.trimap.silhouette_grow},
+          {"silhouette_shrink", fo.trimap.silhouette_shrink},
+          {"silhouette_chroma", fo.trimap.silhouette_chroma},
+          {"silhouette_chroma_relative", fo.trimap.silhouette_chroma_relative},
+          {"silhouette_plate", fo.trimap.silhouette_plate},
           {"depth_ahead_steps", fo.background.depth_ahead_steps},
           {"erode_iterations", fo.trimap.erode_iterations},
           {"dilate_iterations", fo.trimap.dilate_iterations},

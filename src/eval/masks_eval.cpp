@@ -55,7 +55,8 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
       extra[i].process(dev_result.mask_color, dev_result.mask_depth, m, t,
                        {dev_result.mask_ahead.empty() ? nullptr : &dev_result.mask_ahead,
                         &dev_result.nmd_class,
-                        dev_result.color_deviation.empty() ? nullptr : &dev_result.color_deviation});
+                        dev_result.color_deviation.empty() ? nullptr : &dev_result.color_deviation,
+                        nullptr, 0, dev_result.chroma.empty() ? nullptr : &dev_result.chroma});
       fused[options.fusions[i + 1]].add(m.to(Device::CPU), gt->alpha);
       trimaps[options.fusions[i + 1]].add(t.to(Device::CPU), gt->alpha);
     }

@@ -172,4 +172,14 @@ void BackgroundModel::plate_likeness(const Image<Rgb8>& color, const Image<std::
                       color.device());
 }
 
+void BackgroundModel::chroma_foreground(const Image<Rgb8>& color, float min_levels, float min_relative,
+                                        Image<std::uint8_t>& chroma) const {
+  if (color_model_.empty() || color_model_.device() != color.device() ||
+      color_model_.height() != color.height())
+    throw std::invalid_argument("BackgroundModel::chroma_foreground: no model of this frame's size yet");
+  chroma.resize(color.width(), color.height(), color.device());
+  const ChromaParams p{opt_.color.nmixtures, min_levels * min_levels, min_relative * min_relative, 1.f};
+  t3d::chroma_foreground(color.view(), color_model_.cview(), chroma.view(), p, color.device());
+}
+
 }  // namespace t3d::matting

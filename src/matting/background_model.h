@@ -92,6 +92,12 @@ class BackgroundModel : public FrameStage {
   // (src/matting/NOTES-matting.md, "Plate prior").
   void plate_likeness(const Image<Rgb8>& color, const Image<std::uint8_t>* ahead,
                       Image<std::uint8_t>& likeness) const;
+  // Ours, for the adaptive fusion's silhouette refinement (TrimapOptions::silhouette_grow): after
+  // process(), chroma (resized on the colour's device) = 255 where `color` lies farther than
+  // min_levels from the line through the colour model's top mean, and farther than min_relative
+  // times the shaded mean's length, else 0 (kernels ChromaForeground).
+  void chroma_foreground(const Image<Rgb8>& color, float min_levels, float min_relative,
+                         Image<std::uint8_t>& chroma) const;
   // The colour mixture alone (for comparisons with other MOG implementations).
   void process_color(const Image<Rgb8>& color, Image<std::uint8_t>& mask_color);
 

@@ -60,6 +60,7 @@ ForegroundResult ForegroundResult::to(Device d) const {
   r.depth_filled = depth_filled.to(d);
   r.nmd_class = nmd_class.to(d);
   r.plate_likeness = plate_likeness.to(d);
+  r.chroma = chroma.to(d);
   if (!color.empty()) r.color = color.to(d);
   return r;
 }
@@ -100,17 +101,24 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks
   // runs the other modes on this result too).
   Image<std::uint8_t>* ahead = opt_.trimap.color_rescue ? &r.mask_ahead : nullptr;
-  Image<std::uint8_t>* deviation = opt_.trimap.detail_margin > 0 ? &r.color_deviation : nullptr;
+  const bool adaptive = opt_.trimap.fusion == Fusion::Adaptive;
+  Image<std::uint8_t>* deviation =
+      opt_.trimap.detail_margin > 0 || (adaptive && opt_.trimap.silhouette_shrink > 0) ? &r.color_deviation : nullptr;
+  Image<std::uint8_t>* chroma = adaptive && opt_.trimap.silhouette_grow > 0 ? &r.chroma : nullptr;
   {
     StageTimer t(opt_.time_stages, d, times_.background);
     background_.process(cur.color, r.depth_filled, geometry_.disparity(), r.mask_color, r.mask_depth,
                         &r.nmd_class, ahead, deviation, &hold_);
     if (opt_.plate_likeness) background_.plate_likeness(cur.color, ahead, r.plate_likeness);
+    if (chroma)
+      background_.chroma_foreground(cur.color, opt_.trimap.silhouette_chroma,
+                                    opt_.trimap.silhouette_chroma_relative, *chroma);
   }
   {
     StageTimer t(opt_.time_stages, d, times_.trimap);
     trimap_.process(r.mask_color, r.mask_depth, r.mask, r.trimap,
-                    {ahead, &r.nmd_class, deviation, &background_.hole_votes(), background_.hole_vote_frames()});
+                    {ahead, &r.nmd_class, deviation, &background_.hole_votes(), background_.hole_vote_frames(),
+                     chroma});
     if (!r.background_frame) {
       hold_.resize(r.trimap.width(), r.trimap.height(), d);
       hold_.copy_from(r.trimap);

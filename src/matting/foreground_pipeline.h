@@ -39,6 +39,7 @@ struct ForegroundResult {
   Image<std::uint16_t> depth_filled;                          // raw units, NMD filled
   Image<std::uint8_t> nmd_class;                              // NmdClass per pixel
   Image<std::uint8_t> plate_likeness;  // 0-255, with ForegroundOptions::plate_likeness (else empty)
+  Image<std::uint8_t> chroma;  // 0/255 chromatic foreground, for the adaptive fusion's silhouette grow (else empty)
   Image<Rgb8> color;  // the input colour, with ForegroundOptions::keep_color (else empty)
   ForegroundResult to(Device d) const;
 };

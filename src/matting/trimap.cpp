@@ -59,6 +59,13 @@ void TrimapOptions::validate() const {
   if (gap_contrast < 0 || gap_contrast > 255) throw UsageError("trimap: gap_contrast must be in 0..255");
   if (gap_grow < 0 || gap_grow > 8) throw UsageError("trimap: gap_grow must be in 0..8");
   if (gap_reach < 2 || gap_reach > 16) throw UsageError("trimap: gap_reach must be in 2..16");
+  if (silhouette_grow < 0 || silhouette_grow > 8 || silhouette_shrink < 0 || silhouette_shrink > 8)
+    throw UsageError("trimap: silhouette_grow and silhouette_shrink must be in 0..8");
+  if (!(silhouette_chroma >= 0.f && silhouette_chroma <= 255.f))
+    throw UsageError("trimap: silhouette_chroma must be in 0..255");
+  if (!(silhouette_chroma_relative >= 0.f && silhouette_chroma_relative <= 1.f))
+    throw UsageError("trimap: silhouette_chroma_relative must be in 0..1");
+  if (silhouette_plate < 0 || silhouette_plate > 255) throw UsageError("trimap: silhouette_plate must be in 0..255");
 }
 
 TrimapGenerator::TrimapGenerator(TrimapOptions options) : opt_(options) { opt_.validate(); }
@@ -81,6 +88,19 @@ void TrimapGenerator::morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& 
   }
 }
 
+void TrimapGenerator::refine_silhouette(Image<std::uint8_t>& mask, const TrimapEvidence& evidence) {
+  const Device d = mask.device();
+  refined_.resize(mask.width(), mask.height(), d);
+  auto step = [&](const Image<std::uint8_t>& e, bool grow) {
+    silhouette_step(mask.cview(), e.cview(), refined_.view(), grow, opt_.silhouette_plate, d);
+    std::swap(mask, refined_);  // move-swap: no copy
+  };
+  if (evidence.chroma)
+    for (int i = 0; i < opt_.silhouette_grow; ++i) step(*evidence.chroma, true);
+  if (evidence.color_deviation)
+    for (int i = 0; i < opt_.silhouette_shrink; ++i) step(*evidence.color_deviation, false);
+}
+
 void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
                               const Image<std::uint8_t>& mask_depth, Image<std::uint8_t>& mask,
                               Image<std::uint8_t>& trimap, TrimapEvidence evidence) {
@@ -89,10 +109,10 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
       mask_depth.height() != mask_color.height())
     throw std::invalid_argument("TrimapGenerator: colour and depth masks differ");
   for (const Image<std::uint8_t>* e :
-       {evidence.ahead, evidence.nmd_class, evidence.color_deviation, evidence.hole_votes})
+       {evidence.ahead, evidence.nmd_class, evidence.color_deviation, evidence.hole_votes, evidence.chroma})
     if (e && (e->device() != d || e->width() != mask_color.width() || e->height() != mask_color.height()))
       throw std::invalid_argument(
-          "TrimapGenerator: depth-ahead mask, NMD classes, colour deviation or hole votes differ from the masks");
+          "TrimapGenerator: depth-ahead mask, NMD classes, colour deviation, hole votes or chroma map differ from the masks");
   const int w = mask_color.width(), h = mask_color.height();
   boundary_.resize(w, h, d);
   mask.resize(w, h, d);
@@ -159,6 +179,7 @@ void TrimapGenerator::process(const Image<std::uint8_t>& mask_color,
   } else {
     trimap_from_morph(eroded_.view(), dilated_.view(), trimap.view(), d);
   }
+  if (adaptive) refine_silhouette(mask, evidence);
 }
 
 }  // namespace t3d::matting

@@ -52,6 +52,20 @@ struct TrimapOptions {
   // in the mask and the trimap (mask_impl.h FuseMasks, "hole rule"). Needs the NMD classes and
   // the hole votes (TrimapEvidence). Measured in NOTES-foreground.md, "Background holes".
   bool hole_color = true;
+  // Ours, adaptive fusion only (mask_impl.h SilhouetteStep; measured in NOTES-foreground.md,
+  // "Silhouette refinement"): the fused mask's edge refined by colour, after the trimap is built
+  // (so the trimap, and every matte, is unchanged; the binary mask is what changes). First
+  // silhouette_grow steps: a background pixel next to the mask joins it where its colour is
+  // chromatic foreground, farther than silhouette_chroma levels and silhouette_chroma_relative
+  // times the shaded background's length from the line through the background mean (a cast shadow
+  // stays on that line); then silhouette_shrink steps: a mask pixel next to the background
+  // leaves it where its colour deviation (max over channels) is below silhouette_plate levels.
+  // Needs the chroma map and the colour deviation (TrimapEvidence); 0 steps = off.
+  int silhouette_grow = 3;                  // [0, 8] steps
+  int silhouette_shrink = 2;                // [0, 8] steps
+  float silhouette_chroma = 6.f;            // [0, 255] levels
+  float silhouette_chroma_relative = 0.05f; // [0, 1]
+  int silhouette_plate = 5;                 // [0, 255] levels
   int erode_iterations = 2;          // [0, 16] erosions for the known foreground
   int dilate_iterations = 2;         // [0, 16] dilations for the known background
   // Ours, any fusion (mask_impl.h TrimapDetailBand; measured in NOTES-foreground.md): known-background
@@ -86,6 +100,8 @@ struct TrimapEvidence {
   // the rule is off. A pixel is a background hole when its votes exceed half the frames.
   const Image<std::uint8_t>* hole_votes = nullptr;
   int hole_vote_frames = 0;
+  // BackgroundModel::chroma_foreground for the silhouette refinement's grow steps; absent: no grow.
+  const Image<std::uint8_t>* chroma = nullptr;
 };
 
 class TrimapGenerator {
@@ -103,9 +119,11 @@ class TrimapGenerator {
   // through scratch_).
   void morph(const Image<std::uint8_t>& in, Image<std::uint8_t>& out, int iterations, bool dilate,
              int radius);
+  // The silhouette refinement's steps on `mask` (ping-pong through refined_).
+  void refine_silhouette(Image<std::uint8_t>& mask, const TrimapEvidence& evidence);
   TrimapOptions opt_;
   Image<std::uint8_t> boundary_, measured_, interior_, camo_interior_, seed_, eroded_, dilated_, scratch_,
-      coarse_, gaps_;
+      coarse_, gaps_, refined_;
 };
 
 }  // namespace t3d::matting

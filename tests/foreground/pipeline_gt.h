@@ -14,11 +14,12 @@ namespace t3d::test {
 
 inline void for_each_result(
     const std::string& scene, int first, int last,
-    const std::function<void(const matting::ForegroundResult&, const Image<float>& alpha)>& visit) {
+    const std::function<void(const matting::ForegroundResult&, const Image<float>& alpha)>& visit,
+    const matting::ForegroundOptions& options = {}) {
   synth::GenOptions g;
   g.frames = last + 2;
   auto gen = synth::make_generator(scene, g);
-  matting::ForegroundPipeline pipe(gen->info(), matting::ForegroundOptions{});
+  matting::ForegroundPipeline pipe(gen->info(), options);
   std::map<int, Image<float>> alpha;
   for (int i = 0; i <= last + 1; ++i) {
     synth::SynthFrame f;

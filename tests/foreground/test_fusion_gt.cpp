@@ -4,6 +4,7 @@
 // silhouette) and actor-3 (a hand flat on the wall, depth camouflage) each extension raises the
 // fused mask's F-measure above the thesis' rule on the same masks; on actor-1 the thin kernel
 // removes the depth mask's speckle at the background's own depth edges.
+// The silhouette refinement raises F on actor-2 and leaves the trimap as it was.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -31,9 +32,12 @@ struct Counts {
 };
 
 // F of the default fusion (the pipeline's mask) and of each variant in `variants`, run on the
-// pipeline's own masks, on frames [first, last] of `scene` (60 background frames).
+// pipeline's own masks, on frames [first, last] of `scene` (60 background frames). The variants
+// get no colour evidence, so neither the camouflage rule nor the silhouette refinement runs in
+// them.
 std::vector<Counts> fusion_f(const std::string& scene, int first, int last, Counts& ours,
-                             const std::vector<matting::TrimapOptions>& variants) {
+                             const std::vector<matting::TrimapOptions>& variants,
+                             const matting::ForegroundOptions& options = {}) {
   std::vector<matting::TrimapGenerator> fusions(variants.begin(), variants.end());
   std::vector<Counts> counts(variants.size());
   test::for_each_result(scene, first, last, [&](const matting::ForegroundResult& r, const Image<float>& alpha) {
@@ -43,7 +47,7 @@ std::vector<Counts> fusion_f(const std::string& scene, int first, int last, Coun
       fusions[k].process(r.mask_color, r.mask_depth, m, t, {&r.mask_ahead, &r.nmd_class});
       counts[k].add(m, alpha);
     }
-  });
+  }, options);
   return counts;
 }
 
@@ -93,8 +97,10 @@ TEST(FusionGroundTruth, ThinBoundaryDropsDepthSpeckleAtBackgroundEdges) {
   // marks as boundary. With the thin kernel (the default) those pixels take the colour mask.
   matting::TrimapOptions symmetric;
   symmetric.boundary_kernel = BoundaryKernel::Symmetric;
+  matting::ForegroundOptions no_refinement;  // ours as the variant: without the silhouette refinement
+  no_refinement.trimap.silhouette_grow = no_refinement.trimap.silhouette_shrink = 0;
   Counts ours;
-  const auto v = fusion_f("actor-1", 95, 110, ours, {symmetric});
+  const auto v = fusion_f("actor-1", 95, 110, ours, {symmetric}, no_refinement);
   std::cout << "actor-1 F: symmetric kernel " << v[0].f() << " (fp " << v[0].fp << "), thin (default) "
             << ours.f() << " (fp " << ours.fp << ")\n";
   EXPECT_GT(ours.f(), v[0].f() + 0.002);
@@ -117,4 +123,33 @@ TEST(FusionGroundTruth, NoiseDepthDropsTheBlendedRimOfNoiseFilledPixels) {
     EXPECT_GT(v[1].f(), v[0].f() + 0.0005) << scene;
     EXPECT_LT(v[1].fp, v[0].fp) << scene;
   }
+}
+
+TEST(FusionGroundTruth, SilhouetteRefinementRaisesFAndLeavesTheTrimap) {
+  // actor-2 as it walks in (cast shadows beside it, clothing close to the wall's colour): the
+  // refinement's grow must take blended rim pixels (alpha > 0.5) that the colour mask's
+  // 2.5-sigma test missed, not the shadows, which keep the background's chromaticity; the trimap
+  // is built before it (src/matting/NOTES-foreground.md, "Silhouette refinement"). Measured
+  // here: F 0.9778 -> 0.9867, misses 6,562 -> 2,646, false positives 5,236 -> 4,452.
+  matting::ForegroundOptions off;
+  off.trimap.silhouette_grow = off.trimap.silhouette_shrink = 0;
+  std::map<int, Image<std::uint8_t>> trimap_off;
+  Counts without, with;
+  test::for_each_result("actor-2", 95, 110, [&](const matting::ForegroundResult& r, const Image<float>& alpha) {
+    without.add(r.mask, alpha);
+    trimap_off[r.index] = r.trimap.clone();
+  }, off);
+  int frames = 0;
+  test::for_each_result("actor-2", 95, 110, [&](const matting::ForegroundResult& r, const Image<float>& alpha) {
+    with.add(r.mask, alpha);
+    const auto& t = trimap_off.at(r.index);
+    for (std::size_t k = 0; k < t.size(); ++k) ASSERT_EQ(r.trimap.data()[k], t.data()[k]) << r.index;
+    ++frames;
+  });
+  std::cout << "actor-2 F: refinement off " << without.f() << " (fp " << without.fp << ", fn " << without.fn
+            << "), on " << with.f() << " (fp " << with.fp << ", fn " << with.fn << ")\n";
+  EXPECT_EQ(frames, 16);
+  EXPECT_GT(with.f(), without.f() + 0.005);
+  EXPECT_LT(with.fn, 0.6 * without.fn);  // the grow finds missed foreground
+  EXPECT_LT(with.fp, without.fp);        // without taking the shadows; the shrink drops some
 }

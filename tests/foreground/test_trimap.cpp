@@ -685,6 +685,85 @@ TEST_P(TrimapTest, DetailBandMatchesItsDefinitionOnRandomInputs) {
   }
 }
 
+TEST_P(TrimapTest, SilhouetteRefinementGrowsByChromaThenShrinksByPlate) {
+  // Colour and depth masks both a rectangle (so every fusion gives the rectangle), random chroma
+  // and deviation maps. Reference: the refinement's definition by brute force, steps in order,
+  // with clamped 4-neighbours: grow adds a background pixel with a 4-neighbour in the mask and
+  // chroma set; shrink removes a mask pixel with a 4-neighbour outside it and deviation < plate.
+  const int W = 48, H = 40;
+  const auto r = rect(W, H, 0, 10, 30, 29);  // touches the left image border
+  std::mt19937 rng(5);
+  Image<std::uint8_t> chroma(W, H, Device::CPU), dev(W, H, Device::CPU);
+  for (std::size_t i = 0; i < chroma.size(); ++i) {
+    chroma.data()[i] = rng() % 2 ? 255 : 0;
+    dev.data()[i] = std::uint8_t(rng() % 10);
+  }
+  auto at = [](const Image<std::uint8_t>& m, int x, int y) {
+    return m(std::clamp(x, 0, m.width() - 1), std::clamp(y, 0, m.height() - 1)) != 0;
+  };
+  auto reference = [&](int grow, int shrink, int plate) {
+    Image<std::uint8_t> m = r.clone();
+    for (int k = 0; k < grow + shrink; ++k) {
+      Image<std::uint8_t> next = m.clone();
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const int n = at(m, x - 1, y) + at(m, x + 1, y) + at(m, x, y - 1) + at(m, x, y + 1);
+          if (k < grow && !m(x, y) && n > 0 && chroma(x, y)) next(x, y) = 255;
+          if (k >= grow && m(x, y) && n < 4 && dev(x, y) < plate) next(x, y) = 0;
+        }
+      m = std::move(next);
+    }
+    return m;
+  };
+  const auto dr = on_device(r), dc = on_device(chroma), dd = on_device(dev);
+  TrimapOptions off;
+  off.silhouette_grow = off.silhouette_shrink = 0;
+  Image<std::uint8_t> m0, t0;
+  TrimapGenerator{off}.process(dr, dr, m0, t0, {nullptr, nullptr, &dd, nullptr, 0, &dc});
+  const auto ht0 = t0.to(Device::CPU);
+  for (std::size_t i = 0; i < r.size(); ++i) ASSERT_EQ(m0.to(Device::CPU).data()[i], r.data()[i]);
+  struct Case { int grow, shrink, plate; };
+  for (const Case cs : {Case{3, 2, 5}, Case{1, 0, 5}, Case{0, 1, 5}, Case{2, 3, 8}}) {
+    TrimapOptions o;
+    o.silhouette_grow = cs.grow;
+    o.silhouette_shrink = cs.shrink;
+    o.silhouette_plate = cs.plate;
+    TrimapGenerator gen(o);
+    Image<std::uint8_t> mask, trimap;
+    gen.process(dr, dr, mask, trimap, {nullptr, nullptr, &dd, nullptr, 0, &dc});
+    const auto hm = mask.to(Device::CPU), ht = trimap.to(Device::CPU);
+    const auto want = reference(cs.grow, cs.shrink, cs.plate);
+    int changed = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        ASSERT_EQ(hm(x, y) != 0, want(x, y) != 0) << x << "," << y << " grow " << cs.grow;
+        ASSERT_EQ(ht(x, y), ht0(x, y)) << "the trimap does not change";
+        // Nothing moves farther from the rectangle's edge than the steps reach.
+        if ((hm(x, y) != 0) != (r(x, y) != 0)) {
+          ++changed;
+          ASSERT_LE(l1_to(r, x, y, r(x, y) == 0), std::max(cs.grow, cs.shrink));
+        }
+      }
+    EXPECT_GT(changed, 0) << "grow " << cs.grow;
+    // The image border is no edge: column 0 inside the rectangle stays unless a real
+    // 4-neighbour is background.
+    EXPECT_NE(hm(0, 20), 0);
+  }
+  // Intersection and union are not refined; nor is anything without its evidence.
+  for (const Fusion f : {Fusion::Intersection, Fusion::Union}) {
+    TrimapOptions o;
+    o.fusion = f;
+    Image<std::uint8_t> mask, trimap;
+    TrimapGenerator{o}.process(dr, dr, mask, trimap, {nullptr, nullptr, &dd, nullptr, 0, &dc});
+    const auto hm = mask.to(Device::CPU);
+    for (std::size_t i = 0; i < r.size(); ++i) ASSERT_EQ(hm.data()[i], r.data()[i]);
+  }
+  Image<std::uint8_t> mask, trimap;
+  TrimapGenerator{TrimapOptions{}}.process(dr, dr, mask, trimap);
+  const auto hm = mask.to(Device::CPU);
+  for (std::size_t i = 0; i < r.size(); ++i) ASSERT_EQ(hm.data()[i], r.data()[i]);
+}
+
 TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
   std::mt19937 rng(9);
   std::bernoulli_distribution on(0.4);
@@ -707,6 +786,9 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
   Image<std::uint8_t> holes(83, 61, Device::CPU);
   for (std::size_t i = 0; i < c.size(); ++i) holes.data()[i] = std::uint8_t(rng() % 9);
   const auto dholes = on_device(holes);
+  Image<std::uint8_t> chroma(83, 61, Device::CPU);  // the silhouette grow's evidence
+  for (std::size_t i = 0; i < c.size(); ++i) chroma.data()[i] = on(rng) ? 255 : 0;
+  const auto dchroma = on_device(chroma);
   struct Mode {
     Fusion f;
     BoundaryKernel kernel;
@@ -732,8 +814,8 @@ TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
     o.camouflage_interior = 1;  // the random depth mask has few pixels 4 px inside
     TrimapGenerator ref(o), dev(o);
     Image<std::uint8_t> rm, rt, dm, dt;
-    ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img, &holes, 8});
-    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd, &ddev, &dholes, 8});
+    ref.process(c, d, rm, rt, {&ahead, &nmd, &dev_img, &holes, 8, &chroma});
+    dev.process(on_device(c), on_device(d), dm, dt, {&dahead, &dnmd, &ddev, &dholes, 8, &dchroma});
     const auto hm = dm.to(Device::CPU), ht = dt.to(Device::CPU);
     const auto hb = dev.boundary().to(Device::CPU);
     for (std::size_t i = 0; i < c.size(); ++i) {

@@ -94,6 +94,17 @@ void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model
   T3D_DISPATCH(device, plate_likeness, color, model, ahead, likeness, p);
 }
 
+void chroma_foreground(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                       ImageView<std::uint8_t> chroma, const ChromaParams& p, Device device) {
+  same_size(color, chroma, "chroma_foreground");
+  if (p.nmixtures < 1 || p.nmixtures > kMaxMixtures || model.width != color.width * p.nmixtures ||
+      model.height != color.height)
+    throw std::invalid_argument("chroma_foreground: model size");
+  if (!(p.min_e2 >= 0.f) || !(p.min_rel2 >= 0.f))
+    throw std::invalid_argument("chroma_foreground: thresholds must be >= 0");
+  T3D_DISPATCH(device, chroma_foreground, color, model, chroma, p);
+}
+
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device) {
   same_size(nmd_class, votes, "depth_hole_votes");
   T3D_DISPATCH(device, depth_hole_votes, nmd_class, votes);
@@ -205,6 +216,14 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
   same_size(deviation, out, "trimap_gap_lines (deviation)");
   if (reach < 2) throw std::invalid_argument("trimap_gap_lines: reach must be >= 2");
   T3D_DISPATCH(device, trimap_gap_lines, trimap, deviation, out, gap_contrast, reach);
+}
+
+void silhouette_step(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> evidence,
+                     ImageView<std::uint8_t> out, bool grow, int max_deviation, Device device) {
+  same_size(in, out, "silhouette_step");
+  same_size(evidence, out, "silhouette_step (evidence)");
+  if (in.data == out.data) throw std::invalid_argument("silhouette_step: in and out must differ");
+  T3D_DISPATCH(device, silhouette_step, in, evidence, out, grow, max_deviation);
 }
 
 }  // namespace t3d

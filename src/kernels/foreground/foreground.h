@@ -45,6 +45,11 @@ void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model
                     ImageView<const std::uint8_t> ahead, ImageView<std::uint8_t> likeness,
                     const PlateParams& p, Device device);
 
+// Optional (not in the thesis): chroma = 255 where the colour leaves the line through the colour
+// model's top mean (ChromaForeground), else 0. model as for gmm_rgb_update, after it.
+void chroma_foreground(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                       ImageView<std::uint8_t> chroma, const ChromaParams& p, Device device);
+
 // Optional (not in the thesis): votes += 1 (saturating) where nmd_class is not kClassValid, one
 // call per learning frame (DepthHoleVotes; read by fuse_masks' hole rule).
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes, Device device);
@@ -89,6 +94,11 @@ void trimap_detail_band(ImageView<const std::uint8_t> in, ImageView<const std::u
 // The gap lines of the known foreground (TrimapGapLines).
 void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std::uint8_t> deviation,
                       ImageView<std::uint8_t> out, int gap_contrast, int reach, Device device);
+// One step of the adaptive fusion's silhouette refinement (SilhouetteStep): grow adds background
+// pixels next to the mask whose `evidence` (ChromaForeground) is set; otherwise foreground pixels
+// next to the background whose `evidence` (ColorDeviation) is below max_deviation are removed.
+void silhouette_step(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> evidence,
+                     ImageView<std::uint8_t> out, bool grow, int max_deviation, Device device);
 
 #define T3D_FOREGROUND_BACKEND_DECLS                                                           \
   void gmm_rgb_update(ImageView<const Rgb8>, ImageView<GaussRgb>, ImageView<std::uint8_t>,     \
@@ -106,6 +116,8 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                        int);                                                                   \
   void plate_likeness(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<const std::uint8_t>, \
                       ImageView<std::uint8_t>, const PlateParams&);                            \
+  void chroma_foreground(ImageView<const Rgb8>, ImageView<const GaussRgb>, ImageView<std::uint8_t>, \
+                         const ChromaParams&);                                                 \
   void depth_hole_votes(ImageView<const std::uint8_t>, ImageView<std::uint8_t>);               \
   void nmd_classify_fill(ImageView<const std::uint16_t>, ImageView<const std::uint16_t>,       \
                          ImageView<const std::uint16_t>, ImageView<std::uint16_t>,             \
@@ -129,7 +141,9 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
                           ImageView<const std::uint8_t>, ImageView<std::uint8_t>,              \
                           const DetailBandParams&);                                            \
   void trimap_gap_lines(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,          \
-                        ImageView<std::uint8_t>, int, int);
+                        ImageView<std::uint8_t>, int, int);                                    \
+  void silhouette_step(ImageView<const std::uint8_t>, ImageView<const std::uint8_t>,           \
+                       ImageView<std::uint8_t>, bool, int);
 
 namespace cpu {
 T3D_FOREGROUND_BACKEND_DECLS

@@ -83,6 +83,16 @@ struct PlateParams {
   float min_mu2;     // |mu|^2 below this: too dark to tell, likeness 0
 };
 
+// Chromatic foreground (ours, gmm_impl.h ChromaForeground; read by the adaptive fusion's
+// silhouette refinement, mask_impl.h SilhouetteGrow): the colour leaves the line through the
+// background's top mean by more than an absolute and a relative distance.
+struct ChromaParams {
+  int nmixtures;  // K of the colour model
+  float min_e2;   // |I - b mu|^2 above this, levels^2 (6^2)
+  float min_rel2; // and |I - b mu|^2 / (b^2 |mu|^2) above this (0.05^2)
+  float min_mu2;  // |mu|^2 below this: too dark to tell, not chromatic
+};
+
 // Trimap detail band (ours, mask_impl.h TrimapDetailBand): known-background pixels on thin
 // structures that deviate from the colour background model, near the unknown band, become unknown.
 struct DetailBandParams {

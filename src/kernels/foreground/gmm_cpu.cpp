@@ -41,6 +41,11 @@ void plate_likeness(ImageView<const Rgb8> color, ImageView<const GaussRgb> model
   parallel_for_2d_cpu(color.width, color.height, kernels::PlateLikeness{color, model, ahead, likeness, p});
 }
 
+void chroma_foreground(ImageView<const Rgb8> color, ImageView<const GaussRgb> model,
+                       ImageView<std::uint8_t> chroma, const ChromaParams& p) {
+  parallel_for_2d_cpu(color.width, color.height, kernels::ChromaForeground{color, model, chroma, p});
+}
+
 void depth_hole_votes(ImageView<const std::uint8_t> nmd_class, ImageView<std::uint8_t> votes) {
   parallel_for_2d_cpu(votes.width, votes.height, kernels::DepthHoleVotes{nmd_class, votes});
 }

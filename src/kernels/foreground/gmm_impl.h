@@ -314,6 +314,30 @@ struct PlateLikeness {
   }
 };
 
+// Chromatic foreground (ours; ChromaParams): 255 where the colour I lies farther from the line
+// through the top Gaussian's mean mu than p.min_e2 (levels^2) and, relative to the shaded
+// background b mu, than p.min_rel2, else 0 (also where that Gaussian has no weight or mu is too
+// dark). A cast shadow or a lighting change scales the background along that line, so it stays
+// 0; a blend with a foreground of another chromaticity leaves the line. Read by the adaptive
+// fusion's silhouette refinement (mask_impl.h SilhouetteGrow). Only +, -, * (exact CPU/CUDA
+// parity). Loop range: every pixel; no neighbours.
+struct ChromaForeground {
+  ImageView<const Rgb8> color;
+  ImageView<const GaussRgb> model;
+  ImageView<std::uint8_t> chroma;
+  ChromaParams p;
+
+  T3D_HD void operator()(int x, int y) const {
+    const GaussRgb& g = model.row(y)[x * p.nmixtures];
+    bool c = false;
+    if (g.weight > 0.f) {
+      const Shading sh = shading(color(x, y), g.mean);
+      if (sh.mu2 >= p.min_mu2) c = sh.e2 > p.min_e2 && sh.e2 > p.min_rel2 * (sh.b * sh.b) * sh.mu2;
+    }
+    chroma(x, y) = c ? 255 : 0;
+  }
+};
+
 // Background depth holes (ours, for the adaptive fusion's hole rule, FuseMasks): one vote per
 // learning frame in which the pixel's depth was missing (nmd class not valid), saturating at
 // 255. A pixel missing in most learning frames is a hole of the background itself (a window, a

@@ -41,5 +41,10 @@ void trimap_gap_lines(ImageView<const std::uint8_t> trimap, ImageView<const std:
   parallel_for_2d_cuda(out.width, out.height, kernels::TrimapGapLines{trimap, deviation, out, gap_contrast, reach});
 }
 
+void silhouette_step(ImageView<const std::uint8_t> in, ImageView<const std::uint8_t> evidence,
+                     ImageView<std::uint8_t> out, bool grow, int max_deviation) {
+  parallel_for_2d_cuda(out.width, out.height, kernels::SilhouetteStep{in, evidence, out, grow, max_deviation});
+}
+
 }  // namespace cuda
 }  // namespace t3d

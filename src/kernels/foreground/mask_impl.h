@@ -304,5 +304,36 @@ struct TrimapGapLines {
   }
 };
 
+// One step of the adaptive fusion's silhouette refinement (ours; TrimapOptions::silhouette_*,
+// measured in src/matting/NOTES-foreground.md, "Silhouette refinement"). The masks' errors at
+// alpha 0 or 1 are few; most lie in the 1-2 px of the silhouette, where the colour mask's test
+// (2.5 sigma of a Gaussian whose sigma is at least 15 levels) misses blended pixels of alpha
+// 0.5-1 and keeps some that look exactly like the background. At the mask's edge a weaker test
+// decides instead:
+//  - grow: a background pixel with a 4-neighbour in the mask joins it where the colour is
+//    chromatic foreground (`evidence` = ChromaForeground): off the line through the background's
+//    mean, which a cast shadow or a lighting change does not leave;
+//  - shrink (grow false): a foreground pixel with a 4-neighbour outside the mask leaves it where
+//    its colour deviation (`evidence` = ColorDeviation, max over channels) is below max_deviation.
+// Clamped neighbours (the image border is no edge). Integer only.
+struct SilhouetteStep {
+  ImageView<const std::uint8_t> in, evidence;
+  ImageView<std::uint8_t> out;
+  bool grow;
+  int max_deviation;
+
+  T3D_HD void operator()(int x, int y) const {
+    const int c = mask_at(in, x, y);
+    const int n = mask_at(in, x - 1, y) + mask_at(in, x + 1, y) + mask_at(in, x, y - 1) + mask_at(in, x, y + 1);
+    int v = c;
+    if (grow) {
+      if (c == 0 && n > 0 && evidence(x, y) != 0) v = 1;
+    } else if (c == 1 && n < 4 && evidence(x, y) < max_deviation) {
+      v = 0;
+    }
+    out(x, y) = v ? 255 : 0;
+  }
+};
+
 }  // namespace kernels
 }  // namespace t3d
