@@ -62,7 +62,7 @@ void stage(benchmark::State& state, Device d, int which) {
   const matting::ShadowGeometry g{580.f, 0.075f, 1000.f};
   const DepthToDisparity disp = g.disparity();
   Image<std::uint16_t> filled;
-  Image<std::uint8_t> cls, mc, md, ahead, deviation, mask, trimap;
+  Image<std::uint8_t> cls, mc, md, ahead, deviation, chroma, mask, trimap;
   // The depth-gated colour shadow test reads the NMD classes: all valid while learning.
   const Image<std::uint8_t> all_valid = Image<std::uint8_t>(kW, kH, std::uint8_t(0)).to(d);
   for (int t = 0; t < 30; ++t) {  // learn a background first
@@ -72,12 +72,18 @@ void stage(benchmark::State& state, Device d, int which) {
   // The preprocessing reads the learned depth model (its background rule), as in the pipeline.
   const matting::DepthBackground model{&bg.depth_model(), bg.options().depth.nmixtures};
   pre.process(&a, b, &c, g, filled, cls, model);
-  bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
+  // As the pipeline's stage 1: the masks, then the chroma map of the silhouette refinement.
+  const matting::TrimapOptions& topt = tri.options();
+  auto background = [&] {
+    bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
+    bg.chroma_foreground(b.color, topt.silhouette_chroma, topt.silhouette_chroma_relative, chroma);
+  };
+  background();
   synchronize(d);
   for (auto _ : state) {
     if (which == 0) pre.process(&a, b, &c, g, filled, cls, model);
-    if (which == 1) bg.process(b.color, filled, disp, mc, md, &cls, &ahead, &deviation);
-    if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls, &deviation});
+    if (which == 1) background();
+    if (which == 2) tri.process(mc, md, mask, trimap, {&ahead, &cls, &deviation, nullptr, 0, &chroma});
     synchronize(d);
   }
 }
