@@ -84,7 +84,7 @@ struct PlateParams {
 };
 
 // Chromatic foreground (ours, gmm_impl.h ChromaForeground; read by the adaptive fusion's
-// silhouette refinement, mask_impl.h SilhouetteGrow): the colour leaves the line through the
+// silhouette refinement, mask_impl.h SilhouetteStep): the colour leaves the line through the
 // background's top mean by more than an absolute and a relative distance.
 struct ChromaParams {
   int nmixtures;  // K of the colour model

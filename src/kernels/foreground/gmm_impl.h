@@ -319,7 +319,7 @@ struct PlateLikeness {
 // background b mu, than p.min_rel2, else 0 (also where that Gaussian has no weight or mu is too
 // dark). A cast shadow or a lighting change scales the background along that line, so it stays
 // 0; a blend with a foreground of another chromaticity leaves the line. Read by the adaptive
-// fusion's silhouette refinement (mask_impl.h SilhouetteGrow). Only +, -, * (exact CPU/CUDA
+// fusion's silhouette refinement (mask_impl.h SilhouetteStep). Only +, -, * (exact CPU/CUDA
 // parity). Loop range: every pixel; no neighbours.
 struct ChromaForeground {
   ImageView<const Rgb8> color;
