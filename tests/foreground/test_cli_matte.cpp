@@ -122,3 +122,22 @@ TEST_F(CliMatte, ColourAndDepthOfDifferentSizesIsBadInput) {
   EXPECT_FALSE(fs::exists(out + ".json"));
   fs::remove_all(seq);
 }
+
+TEST_F(CliMatte, SilhouetteRefinementOptionsOutOfRangeAreUsageErrors) {
+  const auto seq = make_seq("silhouette", 10, 4);
+  const auto out = seq.string() + "_out";
+  for (const std::string bad : {"--silhouette-grow 9", "--silhouette-shrink -1", "--silhouette-chroma 300",
+                                "--silhouette-chroma-relative 2", "--silhouette-plate 256"}) {
+    std::string err;
+    EXPECT_EQ(run("matte --stages trimap --in " + seq.string() + " --out " + out + " " + bad, &err), 2) << bad;
+    EXPECT_NE(err.find("silhouette"), std::string::npos) << bad << ": " << err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+    EXPECT_EQ(run("eval masks --in " + seq.string() + " --json " + out + ".json " + bad), 2) << bad;
+    EXPECT_FALSE(fs::exists(out + ".json")) << bad;
+  }
+  // In range they run (the off setting and the defaults).
+  EXPECT_EQ(run("matte --stages trimap --in " + seq.string() + " --out " + out + " --silhouette-grow 0"), 0);
+  EXPECT_TRUE(fs::exists(out));
+  fs::remove_all(out);
+  fs::remove_all(seq);
+}
