@@ -32,11 +32,14 @@ struct MatteArgs {
   int background_frames = -1;
   matting::ForegroundOptions stage_opts;  // the stage options of foreground_cli.h
   bool force = false;
+  bool method_given = false;  // --method on the command line (it needs --stages all)
 };
 
 void run_matte(const MatteArgs& a) {
   if (a.stages != "trimap" && a.stages != "all")
     throw UsageError("--stages must be trimap or all");
+  if (a.method_given && a.stages != "all")
+    throw UsageError("--method " + a.method + " needs --stages all (stages 1-3 have no matting method)");
   auto reader = io::open_sequence(a.in);
   const SequenceInfo& info = reader->info();
   tools::validate_stage_options(a.stage_opts);
@@ -113,14 +116,17 @@ void setup_matte(CLI::App& sub) {
   sub.add_option("--in", a->in, "input sequence")->required();
   sub.add_option("--out", a->out, "output folder")->required();
   sub.add_option("--stages", a->stages, "trimap (stages 1-3) | all (with alpha matting)");
-  sub.add_option("--method", a->method, "alpha matting method for --stages all");
+  CLI::Option* method = sub.add_option("--method", a->method, "alpha matting method for --stages all");
   sub.add_option("--backend", a->backend, "cpu | cuda");
   sub.add_option("--fusion", a->fusion, "colour/depth mask fusion: adaptive | intersection | union");
   sub.add_option("--background-frames", a->background_frames,
                  "background-only leading frames (default: the sequence's)");
   tools::add_stage_options(sub, a->stage_opts);
   sub.add_flag("--force", a->force, "replace an existing output folder");
-  sub.callback([a] { run_matte(*a); });
+  sub.callback([a, method] {
+    a->method_given = method->count() > 0;
+    run_matte(*a);
+  });
 }
 
 T3D_REGISTER_COMMAND(matte, "foreground extraction: masks, hole-filled depth, trimap (thesis ch. 4)",

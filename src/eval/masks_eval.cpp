@@ -20,6 +20,10 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
   matting::ForegroundOptions fo = options.foreground;
   fo.trimap.fusion = options.fusions.front();
   fo.time_stages = true;
+  // The other modes are run on this pipeline's masks; an adaptive one among them needs the
+  // adaptive fusion's evidence and stage 1's hole votes as the pipeline's own would get them.
+  fo.adaptive_evidence = std::find(options.fusions.begin(), options.fusions.end(), Fusion::Adaptive) !=
+                         options.fusions.end();
   matting::ForegroundPipeline pipeline(info, fo);
   const int bg = pipeline.background_frames();
   if (frames <= bg)
@@ -56,7 +60,8 @@ nlohmann::json evaluate_masks(io::SequenceReader& reader, const MasksEvalOptions
                        {dev_result.mask_ahead.empty() ? nullptr : &dev_result.mask_ahead,
                         &dev_result.nmd_class,
                         dev_result.color_deviation.empty() ? nullptr : &dev_result.color_deviation,
-                        nullptr, 0, dev_result.chroma.empty() ? nullptr : &dev_result.chroma});
+                        &pipeline.background().hole_votes(), pipeline.background().hole_vote_frames(),
+                        dev_result.chroma.empty() ? nullptr : &dev_result.chroma});
       fused[options.fusions[i + 1]].add(m.to(Device::CPU), gt->alpha);
       trimaps[options.fusions[i + 1]].add(t.to(Device::CPU), gt->alpha);
     }

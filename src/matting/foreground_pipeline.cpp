@@ -101,7 +101,7 @@ ForegroundResult ForegroundPipeline::run(const Frame* prev, const Frame& cur, co
   // The depth-ahead mask is needed by the colour rescue only (in any fusion mode: eval masks
   // runs the other modes on this result too).
   Image<std::uint8_t>* ahead = opt_.trimap.color_rescue ? &r.mask_ahead : nullptr;
-  const bool adaptive = opt_.trimap.fusion == Fusion::Adaptive;
+  const bool adaptive = opt_.trimap.fusion == Fusion::Adaptive || opt_.adaptive_evidence;
   Image<std::uint8_t>* deviation =
       opt_.trimap.detail_margin > 0 || (adaptive && opt_.trimap.silhouette_shrink > 0) ? &r.color_deviation : nullptr;
   Image<std::uint8_t>* chroma = adaptive && opt_.trimap.silhouette_grow > 0 ? &r.chroma : nullptr;

@@ -27,6 +27,10 @@ struct ForegroundOptions {
   // The result holds stage 1's clean-plate likeness (BackgroundModel::plate_likeness), for
   // temporal matting's plate prior; set by the callers whose matting uses it.
   bool plate_likeness = false;
+  // Compute the adaptive fusion's evidence maps (colour deviation, chroma) whatever `trimap.fusion`
+  // says: `eval masks` runs the other fusion modes on one pipeline's result, and an adaptive mode
+  // listed after a plain one needs them too.
+  bool adaptive_evidence = false;
 };
 
 // Everything of one frame, on the pipeline's device.
@@ -61,6 +65,8 @@ class ForegroundPipeline {
   const StageTimes& times() const { return times_; }
   const ForegroundOptions& options() const { return opt_; }
   int background_frames() const { return background_frames_; }
+  // Stage 1's model (its hole votes are final once the learning frames are through).
+  const BackgroundModel& background() const { return background_; }
   // This stage's delay in frames (1: result t comes with frame t+1).
   static constexpr int kLatencyFrames = 1;
 

@@ -76,6 +76,9 @@ TEST_F(CliMatte, WritesEveryOutputOfEveryFrame) {
   EXPECT_NE(run("matte --in " + seq.string() + " --out " + out), 0);
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --fusion union"), 0);
   EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --fusion nonsense"), 2);
+  // A matting method without stage 4 would be ignored: a usage error that names the option.
+  EXPECT_EQ(run("matte --in " + seq.string() + " --out " + out + " --force --method closed-form", &err), 2);
+  EXPECT_NE(err.find("--stages all"), std::string::npos) << err;
   // The thesis' boundary kernel runs and is recorded; an unknown kernel name is a usage error that
   // names the option and leaves the folder as it was.
   ASSERT_EQ(run("matte --stages trimap --in " + seq.string() + " --out " + out + " --force --boundary-kernel thesis",
