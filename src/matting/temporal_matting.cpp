@@ -57,6 +57,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "margin") o.margin = m.whole();
     else if (k == "max_margin") o.max_margin = m.whole();
     else if (k == "search_radius") o.search_radius = m.whole();
+    else if (k == "sigma") o.sigma = val();
     else if (k == "neighbours") o.neighbours = m.whole();
     else if (k == "knn_epsilon") o.knn_epsilon = val();
     else if (k == "knn_weight") o.knn_weight = val();
@@ -77,7 +78,7 @@ TemporalMattingOptions parse_temporal_options(const std::string& spec) {
     else if (k == "max_unknowns") o.partition.max_unknowns = m.whole();
     else
       throw UsageError("matting method '" + spec + "': unknown option '" + k +
-                       "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, "
+                       "' (previous_alpha_weight, tol, max_iter, margin, max_margin, search_radius, sigma, "
                        "neighbours, knn_epsilon, knn_weight, warm_start, feature_blur, band_union, passes, "
                        "denoise_frames, denoise_levels, alpha_frames, plate_weight, solver, block_width, block_height, max_unknowns)");
   });

@@ -3,6 +3,8 @@
 // else is a usage error.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/errors.h"
 #include "eval/matte_methods.h"
 #include "matting/closed_form.h"
@@ -37,6 +39,11 @@ TEST(TemporalOptions, KeysSetTheirFieldsOnly) {
   EXPECT_EQ(d.alpha_frames, 8);  // the still alpha, on by default
   EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=0").alpha_frames, 0);
   EXPECT_EQ(parse_temporal_options("temporal:alpha_frames=3").denoise_frames, d.denoise_frames);
+  EXPECT_NEAR(d.sigma, std::sqrt(2.0), 1e-8);  // MK's width, the thesis' sqrt(2)
+  const TemporalMattingOptions mk = parse_temporal_options("temporal:sigma=3:search_radius=6");
+  EXPECT_DOUBLE_EQ(mk.sigma, 3.0);
+  EXPECT_EQ(mk.search_radius, 6);
+  EXPECT_EQ(mk.neighbours, d.neighbours);
   EXPECT_EQ(d.plate_weight, 0.0);  // the plate prior, off by default
   EXPECT_EQ(parse_temporal_options("temporal:plate_weight=0.003").plate_weight, 0.003);
   // The partition (thesis 4.5.2) of the ablations: one block over the whole image, for example.
@@ -68,7 +75,8 @@ TEST(TemporalOptions, BadSpecsAreUsageErrors) {
                            "temporal:block_width=0", "temporal:max_unknowns=-1", "temporal:solver=exact",
                            "temporal:denoise_frames=-1", "temporal:denoise_frames=256",
                            "temporal:denoise_levels=0", "temporal:denoise_frames=2.5", "temporal:alpha_frames=-1",
-                           "temporal:alpha_frames=256", "temporal:plate_weight=-0.1", "temporal:plate_weight=2"})
+                           "temporal:alpha_frames=256", "temporal:plate_weight=-0.1", "temporal:plate_weight=2",
+                           "temporal:sigma=0", "temporal:sigma=-1", "temporal:sigma=101"})
     EXPECT_THROW(parse_temporal_options(spec), UsageError) << spec;
 }
 
@@ -77,7 +85,8 @@ TEST(TemporalOptions, OnlyATemporalSpecWithAPlateWeightAsksForTheLikeness) {
   EXPECT_FALSE(eval::matte_methods_use_plate({}));
   EXPECT_FALSE(eval::matte_methods_use_plate({"bgsub", "closed-form", "temporal", "temporal:plate_weight=0"}));
   EXPECT_TRUE(eval::matte_methods_use_plate({"bgsub", "temporal:plate_weight=0.003"}));
-  EXPECT_THROW(eval::matte_methods_use_plate({"temporal:plate_weight=2"}), UsageError);
+  EXPECT_THROW(eval::matte_methods_use_plate({"temporal:plate_weight=2",
+                           "temporal:sigma=0", "temporal:sigma=-1", "temporal:sigma=101"}), UsageError);
 }
 
 TEST(ClosedFormOptions, SpecStartsFromTheBlockSolverAndSetsItsKeys) {
