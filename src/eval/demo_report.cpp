@@ -244,9 +244,12 @@ nlohmann::json run_demo(const DemoOptions& opt) {
          << fmt(m["f_measure"]) << " | " << fmt(m["pwc"]) << " | " << fmt(m["unknown_coverage"])
          << " | " << fmt(m["known_fg_error"], 4) << " | " << fmt(m["known_bg_error"], 4) << " |\n";
     md << "\nShadow detection: precision " << fmt(masks["shadow"]["precision"]) << ", recall "
-       << fmt(masks["shadow"]["recall"]) << ". Hole filling: shadow MAE "
-       << fmt(masks["holes"]["shadow_mae_mm"], 1) << " mm, noise MAE "
-       << fmt(masks["holes"]["noise_mae_mm"], 1) << " mm.\n\n";
+       << fmt(masks["shadow"]["recall"]) << ". Hole filling against ground-truth depth: shadow pixels median "
+       << fmt(masks["holes"]["shadow_median_steps"], 2) << " quantization steps ("
+       << fmt(masks["holes"]["shadow_median_mm"], 1) << " mm; mean " << fmt(masks["holes"]["shadow_mae_mm"], 1)
+       << " mm: a tail of large errors carries the mean), noise pixels median "
+       << fmt(masks["holes"]["noise_median_steps"], 2) << " steps (mean " << fmt(masks["holes"]["noise_mae_mm"], 1)
+       << " mm).\n\n";
     const ForegroundFigures figs = foreground_panels(*seq, opt.device, out / "foreground.png");
     demo["matte"] = figs.matte;
     md << "## 3. Temporal matting and composite (thesis ch. 4.5)\n\n"
