@@ -41,7 +41,9 @@ TEST(FilterMethods, EveryMethodRunsAndKeepsSize) {
     f->process(in, out);
     ASSERT_EQ(out.depth.width(), 96) << name;
     EXPECT_EQ(out.depth_scale, 1000.f);
-    if (name != "none" && name != "rs-temporal") {
+    if (name == "none") {  // the identity: every pixel as it came in
+      for (std::size_t i = 0; i < in.depth.size(); ++i) ASSERT_EQ(out.depth.data()[i], in.depth.data()[i]) << i;
+    } else if (name != "rs-temporal") {  // a temporal filter has nothing to average in one frame
       EXPECT_LT(rmse(out.depth), rmse(in.depth)) << name;
     }
   }
@@ -59,16 +61,29 @@ TEST(FilterMethods, GuidedFiltersKeepHoles) {
 TEST(FilterMethods, TemporalFilterAveragesStaticScene) {
   auto f = baselines::make_filter("rs-temporal", {}, Device::CPU);
   Frame out;
+  Image<std::uint16_t> first_out;
   double first = 0, last = 0;
-  for (int i = 0; i < 8; ++i) {
+  auto frame = [](int i) {
     Frame in;
     in.depth = test::render(96, 72, [](int x, int y) { return 1500.0 + 0.8 * x + 0.2 * y; }, 2.0, 10 + i);
     in.depth_scale = 1000.f;
-    f->process(in, out);
+    return in;
+  };
+  for (int i = 0; i < 8; ++i) {
+    f->process(frame(i), out);
+    if (i == 0) first_out = out.depth.clone();
     (i == 0 ? first : last) = rmse(out.depth);
   }
-  EXPECT_LT(last, first);
+  // An exponential average of weight alpha = 0.4 keeps sqrt(alpha / (2 - alpha)) = 0.5 of white
+  // noise once converged (after 7 updates 0.6^7 = 3 % of the start is left); the output's
+  // rounding to whole mm adds a little. A filter that does not average stays near 1.
+  EXPECT_LT(last, 0.65 * first);
+  EXPECT_GT(last, 0.4 * first);
+  // reset() forgets the history: the first frame again gives the fresh filter's output.
   f->reset();
+  f->process(frame(0), out);
+  for (std::size_t i = 0; i < out.depth.size(); ++i)
+    ASSERT_EQ(out.depth.data()[i], first_out.data()[i]) << i;
 }
 
 TEST(FilterMethods, BadOptionsAreUsageErrors) {

@@ -206,10 +206,12 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
   auto z = [](int x, int y) { return 1700.0 + 1.2 * x - 0.5 * y + (x > 70 ? 200.0 : 0.0); };
   auto raw = test::render(W, H, z, 3.0, 11);
   for (int i = 0; i < 30; ++i) raw((i * 41) % W, (i * 29) % H) = 0;
-  for (int dir : {1, 2, 3}) {
+  // Every direction mode (0: no f_e), and the slope term off (D(q) as it is) once.
+  for (const auto& [dir, slope] : {std::pair{0, true}, {1, true}, {2, true}, {3, true}, {1, false}}) {
     MsdaOptions o;
     o.taps = 0;
     o.direction = dir;
+    o.slope = slope;
     MsdaPipeline pipe(o, device());
     const auto out = run_msda(raw, device(), o, &pipe);
     const auto S = pipe.scale().to(Device::CPU), L = pipe.labels().to(Device::CPU);
@@ -226,7 +228,7 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
         }
         const int r = std::max<int>(S(x, y), 5) / 2;
         const double c = C(x, y), sigma = 9.0 * (c / 1000.0) * (c / 1000.0);
-        const Vec2f e = E(x, y), g = G(x, y);
+        const Vec2f e = E(x, y), g = slope ? G(x, y) : Vec2f{0.f, 0.f};
         double sum = 0, ws = 0;
         for (int dy = -r; dy <= r; ++dy)
           for (int dx = -r; dx <= r; ++dx) {
@@ -235,7 +237,7 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
             if (dx == 0 && dy == 0 && (lab == 1 || lab == 4)) continue;
             const double val = raw(qx, qy) - (g.x * dx + g.y * dy);
             double w = std::exp(-0.5 * std::pow((val - c) / sigma, 2));
-            if ((e.x != 0 || e.y != 0) && (dx != 0 || dy != 0)) {
+            if (dir != 0 && (e.x != 0 || e.y != 0) && (dx != 0 || dy != 0)) {
               const double len = std::hypot(dx, dy), ux = dx / len, uy = dy / len;
               const double c1 = std::abs(ux * e.x + uy * e.y), c2 = std::abs(uy * e.x - ux * e.y);
               const double m = dir == 1 ? std::min(c1, c2) : dir == 2 ? c2 : c1;
@@ -245,10 +247,10 @@ TEST_P(Msda, FilterMatchesDirectFormula) {
             ws += w;
           }
         const double ref = ws > 0 ? std::nearbyint(sum / ws) : (lab == 1 ? std::nearbyint(c) : 0);
-        ASSERT_LE(std::abs(out(x, y) - ref), 1.0) << x << "," << y << " direction " << dir;
+        ASSERT_LE(std::abs(out(x, y) - ref), 1.0) << x << "," << y << " direction " << dir << " slope " << slope;
         exact += out(x, y) == ref;
         ++total;
       }
-    EXPECT_GT(exact, 0.95 * total) << "direction " << dir;
+    EXPECT_GT(exact, 0.95 * total) << "direction " << dir << " slope " << slope;
   }
 }

@@ -1,7 +1,8 @@
 // The CPU launchers' 8-pixel vector paths (AVX2) against the plain per-pixel functors, which are
 // what the CUDA backend runs: every map and the output must be bitwise equal. Scenes with holes,
 // depth edges, image borders, widths that are not multiples of 8, and every option that changes
-// the per-tap math; the vector run on 3 threads, the scalar one on 1. (Where the CPU lacks AVX2 both runs take the scalar path and agree trivially.)
+// the per-tap math; the vector run on 3 threads, the scalar one on 1. Where the CPU lacks AVX2 both runs would take the scalar path, so
+// the test skips there.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -66,6 +67,12 @@ Image<std::uint16_t> scene(int w, int h) {
 }  // namespace
 
 TEST(MsdaVectorPaths, EqualScalarFunctors) {
+  // The launchers' condition for the vector paths (depth_filter_cpu.cpp, use_avx2).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2: no vector path to compare";
+#else
+  GTEST_SKIP() << "the vector paths are built for x86-64 only";
+#endif
   struct V {
     const char* name;
     void (*set)(MsdaOptions&);

@@ -78,6 +78,7 @@ TEST_P(ChromaForegroundTest, IsTheColourDistortionFromTheLearnedWall) {
 }
 
 TEST_P(ChromaForegroundTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   test::BoxScene s;
   s.noise_sigma = 25;  // fractional means, many pixels near the thresholds
   const DepthToDisparity to_disp{s.fx * s.baseline * 8.f * 1000.f};

@@ -47,6 +47,7 @@ TEST_P(ColorDeviationTest, IsTheLargestChannelDifferenceToTheLearnedWall) {
 }
 
 TEST_P(ColorDeviationTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   test::BoxScene s;
   s.noise_sigma = 25;  // fractional means and many truncation boundaries
   const DepthToDisparity to_disp{s.fx * s.baseline * 8.f * 1000.f};

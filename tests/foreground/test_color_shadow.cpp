@@ -131,6 +131,7 @@ TEST_P(ColorShadowTest, DepthGateKeepsPixelsWithForegroundOrUnreliableDepth) {
 }
 
 TEST_P(ColorShadowTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   test::BoxScene s;
   s.noise_sigma = 25;  // many pixels near every decision boundary
   for (bool gate : {false, true}) {

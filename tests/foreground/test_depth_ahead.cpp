@@ -59,6 +59,7 @@ TEST_P(DepthAheadTest, MarksMeasuredDepthInFrontOfTheLearnedWall) {
 }
 
 TEST_P(DepthAheadTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   test::BoxScene s;
   std::mt19937 rng(4);
   std::uniform_int_distribution<int> jitter(-90, 90);  // mm: many pixels near the 2-step line

@@ -124,6 +124,7 @@ TEST_P(BackgroundModelTest, HoldMaskKeepsAStillObjectForeground) {
 
 // Parity with a random hold mask and a held rate between 0 and the online rate.
 TEST_P(BackgroundModelTest, HeldPixelsMatchTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> jump(0, 5), level(0, 255), coin(0, 1);
   const int w = 53, h = 37;
@@ -155,6 +156,7 @@ TEST_P(BackgroundModelTest, HeldPixelsMatchTheCpuBackendExactly) {
 }
 
 TEST_P(BackgroundModelTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   // Random colours and depths with occasional jumps: many matches, replacements and reorders.
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> jump(0, 9), level(0, 255), depth(600, 4000);

@@ -94,6 +94,7 @@ TEST_P(ForegroundPipelineTest, CleanPlateLikenessOnTheWallNoneOnTheBox) {
 }
 
 TEST_P(ForegroundPipelineTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   test::BoxScene s;
   s.noise_sigma = 6;
   const auto ref = run_all(s, 24, 12, Device::CPU, true);

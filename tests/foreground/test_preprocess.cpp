@@ -354,6 +354,7 @@ TEST_P(PreprocessTest, BackgroundRuleMakesAGapInShadowAShadowOnTheWall) {
 }
 
 TEST_P(PreprocessTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> z(500, 4500), c(0, 255), hole(0, 7), run_len(1, 25);
   test::BoxScene s;

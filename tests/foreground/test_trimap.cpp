@@ -765,6 +765,7 @@ TEST_P(TrimapTest, SilhouetteRefinementGrowsByChromaThenShrinksByPlate) {
 }
 
 TEST_P(TrimapTest, MatchesTheCpuBackendExactly) {
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   std::mt19937 rng(9);
   std::bernoulli_distribution on(0.4);
   Image<std::uint8_t> c(83, 61, Device::CPU), d(83, 61, Device::CPU);

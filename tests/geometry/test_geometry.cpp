@@ -98,7 +98,8 @@ TEST_P(GeometryKernels, NormalsNeedAllFourNeighbours) {
 }
 
 TEST_P(GeometryKernels, BackendsAgreeBitForBit) {
-  if (!cuda_available()) GTEST_SKIP() << "needs a CUDA device to compare against";
+  // One comparison, CPU against CUDA: the CUDA instance runs it, the CPU one would repeat it.
+  if (device() == Device::CPU) GTEST_SKIP() << "parity: the CUDA instance compares with the CPU";
   const auto raw = random_depth(640, 480, 3);
   const auto cpu = point_normals(backproject(depth_to_metres(raw, 1000.f), kK));
   const auto gpu = point_normals(backproject(depth_to_metres(raw.to(Device::CUDA), 1000.f), kK))

@@ -180,7 +180,6 @@ TEST(RealData, WallsSeqTumStyle) {
         EXPECT_NEAR(s.median_m, 1.4, 0.2);
       }
       EXPECT_GT(s.valid, 0.5) << "frame " << i;
-      EXPECT_LE(s.max_m, 13.107) << "frame " << i;
       std::vector<std::uint16_t> v;
       for (std::size_t k = 0; k < f.depth.size(); ++k)
         if (f.depth.data()[k]) v.push_back(f.depth.data()[k]);

@@ -75,13 +75,16 @@ TEST_F(CliMatteAlpha, EvalMatteWritesEveryMetricOfEveryMethod) {
   for (const auto& [name, m] : j.at("methods").items()) {
     for (const char* k : {"mad", "mse", "grad", "conn", "dtssd", "messddt", "sad_unknown",
                           "mse_unknown", "f_measure", "ms_per_frame"}) {
-      ASSERT_TRUE(m.contains(k)) << name << " " << k;
-      EXPECT_GE(m.at(k).get<double>(), 0.0) << name << " " << k;
+      ASSERT_TRUE(m.contains(k) && m.at(k).is_number()) << name << " " << k;  // the schema
     }
-    EXPECT_LE(m.at("mad").get<double>(), 1000.0) << name;   // mean |a - g| x 1e3 <= 1e3
     EXPECT_LE(m.at("f_measure").get<double>(), 1.0) << name;
     EXPECT_GT(m.at("f_measure").get<double>(), 0.3) << name;  // the person is found at all
   }
+  // The figures themselves are checked against alpha recomputed from the written mattes in
+  // EvalMatteWarmupIsTheHistoryBeforeEachWindow and against hand-computed cases in
+  // test_matte_metrics.cpp; here MSE <= MAD holds for any matte (|e| <= 1, both x 1e3).
+  for (const auto& [name, m] : j.at("methods").items())
+    EXPECT_LE(m.at("mse").get<double>(), m.at("mad").get<double>()) << name;
   EXPECT_TRUE(j.contains("env"));
   // The existing file is kept without --force.
   EXPECT_NE(run("eval matte --in " + seq_.string() + " --methods bgsub --json " + json.string()), 0);

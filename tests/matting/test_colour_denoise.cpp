@@ -111,6 +111,7 @@ TEST_P(ColourDenoise, ReducesTheNoiseOfStillPixelsAndResetStartsAfresh) {
   const Image<Rgb8> first = dn.apply(on_device(frames[0]), device()).to(Device::CPU);
   for (std::size_t i = 0; i < first.size(); ++i) {
     ASSERT_EQ(first.data()[i].r, frames[0].data()[i].r);
+    ASSERT_EQ(first.data()[i].g, frames[0].data()[i].g);
     ASSERT_EQ(first.data()[i].b, frames[0].data()[i].b);
   }
 }

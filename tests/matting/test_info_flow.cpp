@@ -2,6 +2,7 @@
 // close to the analytic alpha of a noise-free two-colour soft disk (an independent oracle).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "baselines/matting_info_flow.h"
@@ -14,7 +15,7 @@ TEST(InfoFlow, AlphaInRangeKnownPixelsKeptAndCloseToTheTruth) {
   const Image<float> a = baselines::info_flow_matte(s.color, s.trimap);
   ASSERT_EQ(a.width(), 64);
   ASSERT_EQ(a.height(), 48);
-  double err = 0;
+  double err = 0, fade_err = 0;
   int unknown = 0;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) {
@@ -30,12 +31,18 @@ TEST(InfoFlow, AlphaInRangeKnownPixelsKeptAndCloseToTheTruth) {
       }
       if (t != 0 && t != 255) {
         err += std::fabs(v - s.alpha(x, y));
+        // A colour-blind matte that fades linearly across the band (0 at its outer edge, 1 at
+        // its inner one): what the trimap alone tells.
+        const double d = 14.0 - std::hypot(x + 0.5 - 32.0, y + 0.5 - 24.0);
+        fade_err += std::fabs(std::clamp((d + 4.0) / 8.0, 0.0, 1.0) - s.alpha(x, y));
         ++unknown;
       }
     }
   ASSERT_GT(unknown, 100);
-  // A trimap-only guess (0.5 everywhere unknown) has a mean error of ~0.3 here.
-  EXPECT_LT(err / unknown, 0.1);
+  // The blend is noise-free and two-coloured, so the colours determine alpha exactly: a matting
+  // method must do far better than the trimap alone (the fade's mean error is about 0.12 here).
+  EXPECT_GT(fade_err / unknown, 0.1);
+  EXPECT_LT(err / unknown, 0.4 * fade_err / unknown);
 }
 
 TEST(InfoFlow, TrimapWithoutUnknownsIsReturnedAndSizeMismatchThrows) {

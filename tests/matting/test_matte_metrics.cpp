@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "baselines/matting_info_flow.h"
 #include "eval/matte_metrics.h"
 #include "matting/closed_form.h"
 
@@ -99,7 +100,13 @@ Image<Rgb8> to_image(const cv::Mat& bgr) {
 }
 }  // namespace
 
-TEST(AlphamattingStills, ClosedFormWithinPublishedRange) {
+// Levin's closed-form matting against a peer method on a real still: OpenCV alphamat's
+// information flow (Aksoy et al. 2017), same image and trimap. The training set has no published
+// per-image figures to hold it to, so the peer is the reference. Information flow is the better
+// method on hair (Aksoy et al. rank it well above closed-form on alphamatting.com), so a correct
+// closed-form solve lies above it but within a small factor (measured on GT04, unknown-band MSE:
+// 0.0230 against 0.0078, 2.9x), while a broken solver gives 0.1-0.25 (13x and more).
+TEST(AlphamattingStills, ClosedFormOfTheOrderOfInformationFlow) {
   const std::string root = data_root() + "/matting/alphamatting_lowres";
   if (!std::filesystem::exists(root + "/input/GT01.png")) GTEST_SKIP() << "no data at " << root;
   for (const char* name : {"GT04"}) {  // one image keeps the suite fast (GT13: 0.046)
@@ -119,10 +126,14 @@ TEST(AlphamattingStills, ClosedFormWithinPublishedRange) {
       const cv::Mat am(a.height(), a.width(), CV_32F, const_cast<float*>(a.data()));
       cv::Mat tm(tri.rows, tri.cols, CV_8U, t.data());
       const MatteErrors e = matte_errors(am, gt, tm);
-      std::printf("closed-form %s %s: SAD %.2f (x1e3 unknown), MSE %.4f (unknown), MAD %.2f\n", name, set,
-                  e.sad_unknown, e.mse_unknown, e.mad);
-      // Loose bound (a broken solver gives 0.1-0.25 here); measured 0.023 (GT04) and 0.046 (GT13).
-      EXPECT_LT(e.mse_unknown, 0.06) << name << " " << set;
+      const Image<float> p = baselines::info_flow_matte(to_image(bgr), t);
+      const cv::Mat pm(p.height(), p.width(), CV_32F, const_cast<float*>(p.data()));
+      const MatteErrors ep = matte_errors(pm, gt, tm);
+      std::printf("%s %s, unknown-band MSE: closed-form %.4f, information flow %.4f\n", name, set,
+                  e.mse_unknown, ep.mse_unknown);
+      EXPECT_LT(ep.mse_unknown, 0.03) << "the peer itself: " << name << " " << set;
+      EXPECT_GT(e.mse_unknown, ep.mse_unknown) << name << " " << set;
+      EXPECT_LT(e.mse_unknown, 5.0 * ep.mse_unknown) << name << " " << set;
     }
   }
 }
