@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analytic_scene.h"
+#include "eval/filter_eval.h"
+#include "io/sequence_reader.h"
 #include "io/sequence_writer.h"
 
 namespace fs = std::filesystem;
@@ -63,6 +65,16 @@ TEST_F(EvalFilterCli, WritesDocumentedJson) {
                         "valid_fraction", "edge_rmse_mm", "ms_per_frame"})
     EXPECT_TRUE(m.contains(k)) << k;
   EXPECT_TRUE(m["edge_rmse_mm"].is_number());  // the box makes depth edges
+  // The figures are the library's for the same sequence and method (evaluate_filters, whose
+  // values test_filter_eval.cpp checks against the exact plane): the command adds no error.
+  auto reader = t3d::io::open_sequence((dir_ / "seq").string());
+  t3d::eval::FilterEvalOptions o;
+  o.methods = {"none"};
+  o.write_meshes = false;
+  const auto lib = t3d::eval::evaluate_filters(*reader, t3d::eval::default_method_factory(), o);
+  for (const char* k : {"rmse_mm", "mae_mm", "p95_mm", "rmse_steps", "within_half_step", "valid_fraction",
+                        "edge_rmse_mm"})
+    EXPECT_DOUBLE_EQ(m[k].get<double>(), lib["methods"]["none"][k].get<double>()) << k;
   EXPECT_TRUE(fs::exists(dir_ / "figs" / "hist_fit.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "figs" / "profile.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "figs" / "mesh.png"));
