@@ -31,7 +31,7 @@ struct AblationArgs {
 
 void run(const AblationArgs& a) {
   using namespace t3d;
-  const auto variants = io::split_list(a.variants);
+  const auto variants = io::split_unique_list(a.variants, "--variants");
   if (variants.empty()) throw UsageError("--variants: empty list");
   for (const auto& v : variants) eval::check_method_name(v);  // UsageError if bad
   if (a.frames < 0) throw UsageError("--frames must be >= 0");

@@ -22,7 +22,7 @@ void run(const EvalFilterArgs& a) {
   using namespace t3d;
   const Device device = a.backend == "cuda" ? Device::CUDA : Device::CPU;
   eval::FilterEvalOptions o;
-  o.methods = a.methods.empty() ? eval::available_methods() : io::split_list(a.methods);
+  o.methods = a.methods.empty() ? eval::available_methods() : io::split_unique_list(a.methods, "--methods");
   if (o.methods.empty()) throw UsageError("--methods: empty list");
   for (const auto& m : o.methods) {
     try {

@@ -31,7 +31,7 @@ void run_eval_masks(const EvalMasksArgs& a) {
   tools::validate_stage_options(a.stage_opts);
   o.foreground = a.stage_opts;
   o.fusions.clear();
-  for (const auto& f : io::split_list(a.fusion)) o.fusions.push_back(matting::fusion_from_string(f));
+  for (const auto& f : io::split_unique_list(a.fusion, "--fusion")) o.fusions.push_back(matting::fusion_from_string(f));
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;

@@ -39,7 +39,7 @@ std::vector<std::pair<int, int>> parse_windows(const std::string& text) {
 
 void run_eval_matte(const EvalMatteArgs& a) {
   eval::MatteEvalOptions o;
-  o.methods = io::split_list(a.methods);
+  o.methods = io::split_unique_list(a.methods, "--methods");
   for (const auto& m : o.methods) eval::make_matte_method(m, Device::CPU);  // UsageError early
   o.foreground.device = device_from_string(a.backend);
   if (a.frames < 0) throw UsageError("--frames must be >= 0");

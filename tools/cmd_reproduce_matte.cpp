@@ -26,7 +26,7 @@ void setup(CLI::App& app) {
   app.add_flag("--metrics-only", o->metrics_only,
                "metric table only (no Table 4.1 / figures); summary.md: ratios to the exact and the block closed-form");
   app.callback([o, d, g, m] {
-    o->methods = t3d::io::split_list(*m);
+    o->methods = t3d::io::split_unique_list(*m, "--methods");
     for (const auto& name : o->methods) t3d::eval::make_matte_method(name, t3d::Device::CPU);  // UsageError early
     if (o->scored_frames < 0) throw t3d::UsageError("--scored-frames must be >= 0");
     o->data_dir = *d;

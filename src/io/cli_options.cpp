@@ -15,6 +15,14 @@ std::vector<std::string> split_list(const std::string& text, char separator) {
   return out;
 }
 
+std::vector<std::string> split_unique_list(const std::string& text, const std::string& option) {
+  std::vector<std::string> out = split_list(text);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (out[i] == out[j]) throw UsageError(option + " lists '" + out[i] + "' twice");
+  return out;
+}
+
 Intrinsics parse_intrinsics(const std::string& text) {
   std::string s = text;
   for (char& c : s)

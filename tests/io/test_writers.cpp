@@ -201,6 +201,13 @@ TEST(CliOptions, IntrinsicsAndParams) {
   EXPECT_THROW(io::param_number(p, "name", 0), UsageError);
   EXPECT_THROW(io::parse_params({"novalue"}), UsageError);
   EXPECT_THROW(io::parse_params({"a=1", "a=2"}), UsageError);
+  EXPECT_EQ(io::split_unique_list("temporal,,bgsub", "--methods"), (std::vector<std::string>{"temporal", "bgsub"}));
+  try {
+    io::split_unique_list("bgsub,temporal,bgsub", "--methods");
+    ADD_FAILURE() << "a repeated method was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--methods lists 'bgsub' twice"), std::string::npos) << e.what();
+  }
   io::InputOptions in;
   in.first = 2;
   in.last = 4;

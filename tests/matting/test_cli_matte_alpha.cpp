@@ -187,6 +187,7 @@ TEST_F(CliMatteAlpha, EvalMatteExitCodes) {
   EXPECT_EQ(run("eval matte" + in + " --methods temporal:tol=abc"), 2);
   EXPECT_EQ(run("eval matte" + in + " --methods closed-form:solver=exact"), 2);
   EXPECT_EQ(run("eval matte" + in + " --methods temporal:passes=3"), 2);
+  EXPECT_EQ(run("eval matte" + in + " --methods bgsub,temporal,bgsub"), 2);  // listed twice
   EXPECT_EQ(run("eval matte" + in + " --frames -1"), 2);
   EXPECT_EQ(run("eval matte" + in + " --backend nonsense"), 2);
   EXPECT_EQ(run("eval matte --in " + seq_.string()), 2);  // --json missing
