@@ -241,7 +241,12 @@ TEST_F(CliMatteAlpha, BenchSoakReportsEveryWindowAndExitCodes) {
   EXPECT_EQ(j.at("frames"), 40);
   EXPECT_EQ(j.at("alphas"), 40);  // every frame matted once, none lost at the loop turns
   ASSERT_EQ(j.at("windows").at("rows").size(), 4u);
-  EXPECT_GT(j.at("rss_mib_end").get<double>(), 1.0);
+  // The report's memory figures agree with each other: the growth is (end - after warm-up) /
+  // after warm-up, and the end lies within the range seen after warm-up.
+  const double rss_warm = j.at("rss_mib_after_warmup"), rss_end = j.at("rss_mib_end");
+  EXPECT_NEAR(j.at("rss_growth_after_warmup").get<double>(), (rss_end - rss_warm) / rss_warm, 1e-9);
+  EXPECT_LE(j.at("rss_mib_min_max_after_warmup").at(0).get<double>(), rss_end);
+  EXPECT_GE(j.at("rss_mib_min_max_after_warmup").at(1).get<double>(), rss_end);
   std::ifstream c(csv);
   int lines = 0;
   for (std::string l; std::getline(c, l);) ++lines;
