@@ -52,6 +52,8 @@ void run_soak(const SoakArgs& a) {
   require_device(device);
   eval::make_matte_method(a.method, device);  // UsageError early
   auto reader = io::open_sequence(a.in);
+  for (const std::string& f : {a.json, a.csv})  // before the run, not only when writing
+    if (!f.empty()) io::refuse_overlap_with_inputs(f);
   const SequenceInfo info = reader->info();
   if (info.frames < 2) throw InputError(info.path, "needs at least 2 frames to replay");
   std::vector<Frame> video;

@@ -20,20 +20,10 @@ struct ConvertArgs {
   bool force = false;
 };
 
-bool inside(const fs::path& child, const fs::path& parent) {
-  const fs::path c = fs::weakly_canonical(child), p = fs::weakly_canonical(parent);
-  auto ci = c.begin(), pi = p.begin();
-  for (; pi != p.end(); ++pi, ++ci)
-    if (ci == c.end() || *ci != *pi) return false;
-  return true;
-}
-
 void run_convert(const ConvertArgs& a) {
   using namespace t3d;
   if (a.out.empty()) throw UsageError("empty output path");
-  auto reader = io::open_sequence(a.in, a.input.reader());
-  if (fs::exists(a.out) && (inside(a.in, a.out) || inside(a.out, a.in)))
-    throw UsageError(a.out + " overlaps the input " + a.in + ": choose another output");
+  auto reader = io::open_sequence(a.in, a.input.reader());  // the writer refuses an OUT that overlaps IN
   const auto [begin, end] = a.input.range(reader->size());
   SequenceInfo info = reader->info();
   info.background_frames = std::max(0, info.background_frames - begin);

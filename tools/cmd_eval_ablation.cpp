@@ -3,6 +3,7 @@
 // ("msda:direction=0", see baselines/filter_methods.h), each evaluated by eval::evaluate_filters
 // exactly as `tele3d eval filter` does (surface RMSE in the GT region, edge RMSE near GT edges).
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "baselines/filter_methods.h"
 #include "command_registry.h"
 #include "io/cli_options.h"
+#include "io/output_dir.h"
 #include "core/errors.h"
 #include "eval/filter_ablation.h"
 #include "eval/filter_eval.h"
@@ -44,6 +46,10 @@ void run(const AblationArgs& a) {
   for (const auto& in : a.in) {
     tools::info("ablation: " + in);
     auto seq = io::open_sequence(in, io::ReaderOptions{});
+    for (const std::string& f : {a.json, a.md})  // before the work, not only when writing
+      if (!f.empty()) io::refuse_overlap_with_inputs(f);
+    if (!a.md.empty() && std::filesystem::exists(a.md) && !a.force)  // nor after the JSON is written
+      throw UsageError(a.md + " already exists (use --force to replace it)");
     eval::FilterEvalOptions o;
     o.methods = variants;
     o.frames = a.frames;
@@ -65,10 +71,13 @@ void run(const AblationArgs& a) {
   md << eval::ablation_markdown(rows, variants);
   result["markdown"] = md.str();
   eval::write_result_json(a.json, result, a.force);
-  if (!a.md.empty()) {
-    std::ofstream f(a.md);
-    if (!f) throw InputError(a.md, "cannot write");
+  if (!a.md.empty()) {  // atomic, like the JSON
+    io::OutputFile out(a.md, a.force);
+    std::ofstream f(out.path());
     f << md.str();
+    f.close();
+    if (!f) throw InputError(a.md, "cannot write");
+    out.commit();
   }
   std::cout << md.str();
 }

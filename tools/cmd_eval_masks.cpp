@@ -7,6 +7,7 @@
 
 #include "command_registry.h"
 #include "io/cli_options.h"
+#include "io/output_dir.h"
 #include "core/errors.h"
 #include "eval/masks_eval.h"
 #include "eval/report.h"
@@ -38,6 +39,7 @@ void run_eval_masks(const EvalMasksArgs& a) {
   std::vector<nlohmann::json> videos;
   for (const auto& path : a.in) {
     auto reader = io::open_sequence(path);
+    io::refuse_overlap_with_inputs(a.json);  // before the work, not only when writing
     const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
     tools::Progress progress("eval masks " + path, n);
     videos.push_back(eval::evaluate_masks(*reader, o, [&](int i) { progress.update(i); }));

@@ -10,6 +10,7 @@
 #include "eval/matte_eval.h"
 #include "eval/matte_methods.h"
 #include "io/cli_options.h"
+#include "io/output_dir.h"
 #include "eval/report.h"
 #include "io/sequence_reader.h"
 #include "progress.h"
@@ -51,6 +52,7 @@ void run_eval_matte(const EvalMatteArgs& a) {
   if (a.warmup_given && o.windows.empty()) throw UsageError("--warmup needs --windows (without it every frame is matted)");
   o.warmup = a.warmup;
   auto reader = io::open_sequence(a.in);
+  io::refuse_overlap_with_inputs(a.json);  // before the work, not only when writing
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
   tools::Progress progress("eval matte", n);
   nlohmann::json result = eval::evaluate_matte(*reader, o, [&](int i) { progress.update(i); });

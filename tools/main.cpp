@@ -8,11 +8,13 @@
 #include <tuple>
 
 #include "command_registry.h"
+#include "io/output_dir.h"
 #include "core/build_info.h"
 #include "core/errors.h"
 
 int main(int argc, char** argv) {
   using namespace t3d;
+  io::enable_input_protection();  // no output of this run may replace or write into an input
   CLI::App app{"tele3d: 3D telepresence toolkit for commodity RGB-D cameras (filter, matte, "
                "replace, eval, bench, reproduce)"};
   app.set_version_flag("--version", build_summary());
@@ -57,6 +59,9 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   } catch (const UsageError& e) {
+    std::cerr << "tele3d: usage error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const BackendUnavailableError& e) {  // --backend cuda where it cannot run
     std::cerr << "tele3d: usage error: " << e.what() << "\n";
     return kExitUsage;
   } catch (const InputError& e) {

@@ -58,8 +58,8 @@ std::vector<Device> available_devices() {
 void require_device(Device d) {
   if (d == Device::CPU) return;
   if (!built_with_cuda())
-    throw DeviceError("the CUDA backend was requested but tele3d was built without CUDA");
-  if (!cuda_available()) throw DeviceError("the CUDA backend was requested but no GPU is present");
+    throw BackendUnavailableError("the CUDA backend was requested but tele3d was built without CUDA");
+  if (!cuda_available()) throw BackendUnavailableError("the CUDA backend was requested but no GPU is present");
 }
 
 void synchronize(Device d) {

@@ -30,4 +30,11 @@ class DeviceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The CUDA backend was asked for where it cannot run (built without CUDA, no GPU present): the
+// option cannot be honoured, so the command line reports it as a usage error (exit code 2).
+class BackendUnavailableError : public DeviceError {
+ public:
+  using DeviceError::DeviceError;
+};
+
 }  // namespace t3d

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "io/output_dir.h"
 #include "io/image_io.h"
 #include "io/readers.h"
 
@@ -34,6 +35,7 @@ std::unique_ptr<SequenceReader> open_sequence(const std::string& path, const Rea
   if (path.empty()) throw InputError("", "empty input path");
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "does not exist");
+  protect_input(path);  // no output of this process may replace or write into it
   std::string format = options.format.empty() ? "auto" : options.format;
   if (format == "auto") format = detect_format(path);
   if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))

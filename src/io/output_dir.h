@@ -8,6 +8,19 @@
 
 namespace t3d::io {
 
+// Inputs are never modified: open_sequence() records every path it reads, and once the tool has
+// called enable_input_protection() (tools/main.cpp, for the whole process) an output folder or
+// file that is such a path, lies inside one or holds one is refused (UsageError) before anything
+// is written. Off by default, so that library users and tests keep their own layout. The trailing
+// "/" or "/." of an output path is ignored either way.
+void enable_input_protection();
+void protect_input(const std::filesystem::path& input);
+// The recorded input that `output` overlaps, or an empty path.
+std::filesystem::path overlapped_input(const std::filesystem::path& output);
+// UsageError when `output` overlaps a recorded input. OutputDir and OutputFile call it; commands
+// that write their results only at the end call it first too, so the refusal comes before the work.
+void refuse_overlap_with_inputs(const std::filesystem::path& output);
+
 class OutputDir {
  public:
   OutputDir(const std::filesystem::path& final_path, bool force);

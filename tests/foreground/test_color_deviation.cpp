@@ -65,7 +65,9 @@ TEST_P(ColorDeviationTest, MatchesTheCpuBackendExactly) {
       ASSERT_EQ(g.data()[i], dc.data()[i]) << t << " " << i;
       large += dc.data()[i] > 100;
     }
-    if (t >= 60) EXPECT_GT(large, 1000) << t;  // the box differs from the wall by > 100 levels
+    if (t >= 60) {
+      EXPECT_GT(large, 1000) << t;  // the box differs from the wall by > 100 levels
+    }
   }
 }
 

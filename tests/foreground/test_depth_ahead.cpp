@@ -83,7 +83,9 @@ TEST_P(DepthAheadTest, MatchesTheCpuBackendExactly) {
       ASSERT_EQ(g.data()[i], ah.data()[i]) << t << " " << i;
       marked += ah.data()[i] != 0;
     }
-    if (t >= 60) EXPECT_GT(marked, 1000) << t;  // the box, 1.5 m in front of the wall
+    if (t >= 60) {
+      EXPECT_GT(marked, 1000) << t;  // the box, 1.5 m in front of the wall
+    }
   }
 }
 

@@ -340,7 +340,9 @@ TEST_P(PreprocessTest, BackgroundRuleMakesAGapInShadowAShadowOnTheWall) {
     const bool shadow = y < 8;
     for (int x = x0; x < x0 + gap[y / 8]; ++x) {
       ASSERT_EQ(o.cls(x, y), shadow ? kClassShadow : kClassNoise) << x << "," << y;
-      if (shadow) ASSERT_NEAR(o.filled(x, y), wall, 1) << x << "," << y;  // the wall's depth
+      if (shadow) {
+        ASSERT_NEAR(o.filled(x, y), wall, 1) << x << "," << y;  // the wall's depth
+      }
     }
   }
   // Yu's rule alone: without the model, or with the rule off, the gap is noise.

@@ -6,8 +6,12 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstring>
+#include <iterator>
+#include <map>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/device.h"
 #include "io/sequence_reader.h"
 #include "io/sequence_writer.h"
 #include "test_util.h"
@@ -149,6 +153,48 @@ TEST(Cli, ConvertExistingOutputNeedsForce) {
   // The input itself is never a valid output.
   EXPECT_EQ(run("convert " + q(tmp / "out") + " " + q(tmp / "out") + " --force"), 2);
   EXPECT_EQ(io::open_sequence((tmp / "out").string())->size(), 2);
+}
+
+// Every file below `dir` with its bytes, to compare a folder before and after a run.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) {
+      std::ifstream f(e.path(), std::ios::binary);
+      files[fs::relative(e.path(), dir).string()] = std::string(std::istreambuf_iterator<char>(f), {});
+    }
+  return files;
+}
+
+// An output that is the input, lies inside it or holds it is refused (exit 2) even with
+// --force, for folders and single result files alike, and the input keeps every byte.
+TEST(Cli, OutputThatOverlapsTheInputIsRefused) {
+  T3D_REQUIRE_BIN();
+  test::TempDir tmp;
+  pairs(tmp / "p", 2);
+  const auto before = snapshot(tmp / "p");
+  for (const std::string out : {"p", "p/", "p/.", "p/color", "."}) {
+    EXPECT_EQ(run("filter --in " + q(tmp / "p") + " --out " + q(tmp / out) + " --method none --force"), 2) << out;
+    EXPECT_EQ(snapshot(tmp / "p"), before) << out;
+  }
+  EXPECT_EQ(run("eval filter --in " + q(tmp / "p") + " --methods none --json " + q(tmp / "p/color/000.png") +
+                " --force"),
+            2);
+  EXPECT_EQ(snapshot(tmp / "p"), before);
+  // A trailing separator names the folder itself.
+  EXPECT_EQ(run("filter --in " + q(tmp / "p") + " --out " + q(tmp / "new/") + " --method none"), 0);
+  EXPECT_EQ(io::open_sequence((tmp / "new").string())->size(), 2);
+}
+
+// --backend cuda where CUDA cannot run is an option the tool cannot honour: exit 2 (usage), with
+// the reason, and no output; not an internal error.
+TEST(Cli, CudaBackendWhereItCannotRunIsAUsageError) {
+  T3D_REQUIRE_BIN();
+  if (cuda_available()) GTEST_SKIP() << "a GPU is present: the CUDA backend runs here";
+  test::TempDir tmp;
+  pairs(tmp / "p", 2);
+  EXPECT_EQ(run("filter --in " + q(tmp / "p") + " --out " + q(tmp / "o") + " --method msda --backend cuda"), 2);
+  EXPECT_FALSE(fs::exists(tmp / "o"));
 }
 
 TEST(Cli, ConvertOfBadInputLeavesNoOutput) {
