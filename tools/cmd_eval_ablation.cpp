@@ -43,6 +43,7 @@ void run(const AblationArgs& a) {
   if (device == Device::CUDA) require_device(device);
   nlohmann::json result = {{"task", "msda-ablation"}, {"variants", variants}, {"frames", a.frames}};
   nlohmann::json seqs = nlohmann::json::object();
+  io::require_unique(a.in, "--in");  // the JSON is keyed by sequence: a repeat would be lost
   for (const auto& in : a.in) {
     tools::info("ablation: " + in);
     auto seq = io::open_sequence(in, io::ReaderOptions{});

@@ -37,6 +37,7 @@ void run_eval_masks(const EvalMasksArgs& a) {
   if (a.frames < 0) throw UsageError("--frames must be >= 0");
   o.max_frames = a.frames;
   std::vector<nlohmann::json> videos;
+  io::require_unique(a.in, "--in");  // a video counted twice would weigh twice in the means
   for (const auto& path : a.in) {
     auto reader = io::open_sequence(path);
     io::refuse_overlap_with_inputs(a.json);  // before the work, not only when writing

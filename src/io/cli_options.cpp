@@ -15,11 +15,15 @@ std::vector<std::string> split_list(const std::string& text, char separator) {
   return out;
 }
 
+void require_unique(const std::vector<std::string>& items, const std::string& option) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (items[i] == items[j]) throw UsageError(option + " lists '" + items[i] + "' twice");
+}
+
 std::vector<std::string> split_unique_list(const std::string& text, const std::string& option) {
   std::vector<std::string> out = split_list(text);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (out[i] == out[j]) throw UsageError(option + " lists '" + out[i] + "' twice");
+  require_unique(out, option);
   return out;
 }
 

@@ -21,6 +21,8 @@ std::vector<std::string> split_list(const std::string& text, char separator = ',
 // split_list for an option that names things to run (methods, fusion modes): UsageError naming
 // `option` when an item is listed twice, since the second would overwrite or double the first.
 std::vector<std::string> split_unique_list(const std::string& text, const std::string& option);
+// The same check for a repeatable option (--in A --in B): UsageError when an item repeats.
+void require_unique(const std::vector<std::string>& items, const std::string& option);
 
 // ["k=v", ...] -> {k: v}; UsageError for an item without '=' or a repeated key.
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& items);

@@ -125,6 +125,8 @@ TEST_F(CliMatte, ColourAndDepthOfDifferentSizesIsBadInput) {
   EXPECT_FALSE(fs::exists(out + ".json"));
   EXPECT_EQ(run("eval masks --in " + seq.string() + " --fusion union,adaptive,union --json " + out + ".json", &err), 2);
   EXPECT_NE(err.find("--fusion lists 'union' twice"), std::string::npos) << err;
+  EXPECT_EQ(run("eval masks --in " + seq.string() + " --in " + seq.string() + " --json " + out + ".json", &err), 2);
+  EXPECT_NE(err.find("--in lists"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out + ".json"));
   fs::remove_all(seq);
 }
