@@ -52,8 +52,9 @@ void run_soak(const SoakArgs& a) {
   require_device(device);
   eval::make_matte_method(a.method, device);  // UsageError early
   auto reader = io::open_sequence(a.in);
+  if (a.json == a.csv) throw UsageError("--json and --csv name the same file");
   for (const std::string& f : {a.json, a.csv})  // before the run, not only when writing
-    if (!f.empty()) io::refuse_overlap_with_inputs(f);
+    if (!f.empty()) io::check_output_path(f, a.force);
   const SequenceInfo info = reader->info();
   if (info.frames < 2) throw InputError(info.path, "needs at least 2 frames to replay");
   std::vector<Frame> video;

@@ -3,7 +3,6 @@
 // ("msda:direction=0", see baselines/filter_methods.h), each evaluated by eval::evaluate_filters
 // exactly as `tele3d eval filter` does (surface RMSE in the GT region, edge RMSE near GT edges).
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -43,14 +42,13 @@ void run(const AblationArgs& a) {
   if (device == Device::CUDA) require_device(device);
   nlohmann::json result = {{"task", "msda-ablation"}, {"variants", variants}, {"frames", a.frames}};
   nlohmann::json seqs = nlohmann::json::object();
+  if (a.json == a.md) throw UsageError("--json and --md name the same file");
   io::require_unique(a.in, "--in");  // the JSON is keyed by sequence: a repeat would be lost
   for (const auto& in : a.in) {
     tools::info("ablation: " + in);
     auto seq = io::open_sequence(in, io::ReaderOptions{});
     for (const std::string& f : {a.json, a.md})  // before the work, not only when writing
-      if (!f.empty()) io::refuse_overlap_with_inputs(f);
-    if (!a.md.empty() && std::filesystem::exists(a.md) && !a.force)  // nor after the JSON is written
-      throw UsageError(a.md + " already exists (use --force to replace it)");
+      if (!f.empty()) io::check_output_path(f, a.force);
     eval::FilterEvalOptions o;
     o.methods = variants;
     o.frames = a.frames;

@@ -45,7 +45,7 @@ void run(const EvalFilterArgs& a) {
   io::ReaderOptions ro;
   ro.format = a.format;
   auto seq = io::open_sequence(a.in, ro);  // InputError (exit 3) for a missing or bad input
-  io::refuse_overlap_with_inputs(a.json);     // before the work, not only when writing
+  io::check_output_path(a.json, a.force);     // before the work, not only when writing
   nlohmann::json result;
   if (!a.out.empty()) {
     io::OutputDir out(a.out, a.force);

@@ -40,7 +40,7 @@ void run_eval_masks(const EvalMasksArgs& a) {
   io::require_unique(a.in, "--in");  // a video counted twice would weigh twice in the means
   for (const auto& path : a.in) {
     auto reader = io::open_sequence(path);
-    io::refuse_overlap_with_inputs(a.json);  // before the work, not only when writing
+    io::check_output_path(a.json, a.force);  // before the work, not only when writing
     const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
     tools::Progress progress("eval masks " + path, n);
     videos.push_back(eval::evaluate_masks(*reader, o, [&](int i) { progress.update(i); }));

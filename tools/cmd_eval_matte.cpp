@@ -52,7 +52,7 @@ void run_eval_matte(const EvalMatteArgs& a) {
   if (a.warmup_given && o.windows.empty()) throw UsageError("--warmup needs --windows (without it every frame is matted)");
   o.warmup = a.warmup;
   auto reader = io::open_sequence(a.in);
-  io::refuse_overlap_with_inputs(a.json);  // before the work, not only when writing
+  io::check_output_path(a.json, a.force);  // before the work, not only when writing
   const int n = a.frames > 0 ? std::min(a.frames, reader->info().frames) : reader->info().frames;
   tools::Progress progress("eval matte", n);
   nlohmann::json result = eval::evaluate_matte(*reader, o, [&](int i) { progress.update(i); });

@@ -51,10 +51,7 @@ fs::path temporary_sibling(const fs::path& final_path) {
 // Creates the missing parents of `final_path`; returns the top-most folder created (empty when
 // none), which is removed again when the output is abandoned: a failed run leaves nothing.
 fs::path check_target(const fs::path& final_path, bool force) {
-  if (final_path.empty()) throw UsageError("empty output path");
-  refuse_overlap_with_inputs(final_path);
-  if (fs::exists(final_path) && !force)
-    throw UsageError(final_path.string() + " already exists (use --force to replace it)");
+  check_output_path(final_path, force);
   const fs::path parent = final_path.parent_path();
   if (parent.empty() || fs::exists(parent)) return {};
   fs::path top = parent;
@@ -77,7 +74,8 @@ void protect_input(const fs::path& input) {
   inputs().push_back(r);
 }
 
-fs::path overlapped_input(const fs::path& output) {
+// The recorded input that `output` overlaps, or an empty path.
+static fs::path overlapped_input(const fs::path& output) {
   const fs::path o = resolved(output);
   std::lock_guard<std::mutex> lock(inputs_mutex);
   if (!protection_on) return {};
@@ -86,11 +84,14 @@ fs::path overlapped_input(const fs::path& output) {
   return {};
 }
 
-void refuse_overlap_with_inputs(const fs::path& output) {
+void check_output_path(const fs::path& output, bool force) {
+  if (output.empty()) throw UsageError("empty output path");
   const fs::path input = overlapped_input(output);
   if (!input.empty())
     throw UsageError("output " + output.string() + " overlaps the input " + input.string() +
                      ": inputs are never modified, choose another output");
+  if (fs::exists(output) && !force)
+    throw UsageError(output.string() + " already exists (use --force to replace it)");
 }
 
 OutputDir::OutputDir(const fs::path& final_path, bool force)

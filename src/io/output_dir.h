@@ -15,11 +15,10 @@ namespace t3d::io {
 // "/" or "/." of an output path is ignored either way.
 void enable_input_protection();
 void protect_input(const std::filesystem::path& input);
-// The recorded input that `output` overlaps, or an empty path.
-std::filesystem::path overlapped_input(const std::filesystem::path& output);
-// UsageError when `output` overlaps a recorded input. OutputDir and OutputFile call it; commands
-// that write their results only at the end call it first too, so the refusal comes before the work.
-void refuse_overlap_with_inputs(const std::filesystem::path& output);
+// UsageError when `output` overlaps a recorded input, or exists and `force` is not set. OutputDir
+// and OutputFile call it; commands that write their results only at the end call it first too
+// (after opening their inputs), so that the refusal comes before the work, not after it.
+void check_output_path(const std::filesystem::path& output, bool force);
 
 class OutputDir {
  public:

@@ -254,6 +254,7 @@ TEST_F(CliMatteAlpha, BenchSoakReportsEveryWindowAndExitCodes) {
   const std::string base = "bench soak --in " + seq_.string() + " --json " + json.string() + " --force";
   EXPECT_EQ(run(base + " --frames 0"), 2);
   EXPECT_EQ(run(base + " --method nonsense"), 2);
+  EXPECT_EQ(run(base + " --csv " + json.string()), 2);  // one file for both results
   EXPECT_EQ(run(base + " --warmup 1.5"), 2);
   EXPECT_EQ(run("bench soak --in /nonexistent/seq --frames 5 --json " + json.string() + " --force"), 3);
   fs::remove(json);
